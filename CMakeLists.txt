@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(rasterpipe VERSION 0.1.0 LANGUAGES CXX)
+
+# The tool is only useful fast: Release unless the caller (or a preset) says otherwise.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RASTERPIPE_BUILD_TESTS "Build the unit and golden-image tests" ON)
+option(RASTERPIPE_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
+option(RASTERPIPE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
+
+# Every dependency comes from a Debian 12 package; nothing is vendored or downloaded.
+find_package(OpenImageIO REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+if(RASTERPIPE_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(RASTERPIPE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Project-wide warning flags, applied to our own targets only (not to imported headers).
+add_library(rasterpipe_warnings INTERFACE)
+target_compile_options(rasterpipe_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${RASTERPIPE_WARNINGS_AS_ERRORS}>:-Werror>)
+
+# Header-only math: vectors, matrices, the basic TMs.
+add_library(rasterpipe_math INTERFACE)
+target_include_directories(rasterpipe_math INTERFACE ${PROJECT_SOURCE_DIR}/include)
+target_compile_features(rasterpipe_math INTERFACE cxx_std_20)
+
+add_subdirectory(src)
+
+if(RASTERPIPE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RASTERPIPE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,10 @@
+# One library per area; each area's CMakeLists.txt owns its own target.
+add_subdirectory(io)
+add_subdirectory(image)
+add_subdirectory(pipeline)
+add_subdirectory(scene)
+add_subdirectory(orientation)
+add_subdirectory(compare)
+add_subdirectory(gltf)
+add_subdirectory(debug)
+add_subdirectory(cli)

@@ -1,0 +1,34 @@
+#include "arguments.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+#include <rasterpipe/io/input_error.hpp>
+
+namespace rasterpipe::cli {
+
+const std::string& ArgumentCursor::valueFor(const std::string& option) {
+    if (done()) throw InputError("", option, "expects a value");
+    return next();
+}
+
+int ArgumentCursor::parsePositiveInt(const std::string& option, const std::string& text) {
+    int value = 0;
+    auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size() || value <= 0) {
+        throw InputError("", option, "expected a positive integer, got '" + text + "'");
+    }
+    return value;
+}
+
+double ArgumentCursor::parseDouble(const std::string& option, const std::string& text) {
+    char* end = nullptr;
+    double value = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value)) {
+        throw InputError("", option, "expected a finite number, got '" + text + "'");
+    }
+    return value;
+}
+
+}  // namespace rasterpipe::cli

@@ -1,0 +1,32 @@
+// A small cursor over a subcommand's words, shared by every command so that option
+// handling and its error messages read the same everywhere. Errors are InputErrors with an
+// empty file name ("--width: expected a positive integer, got 'abc'").
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace rasterpipe::cli {
+
+class ArgumentCursor {
+public:
+    explicit ArgumentCursor(const std::vector<std::string>& words) : words_(words) {}
+
+    bool done() const { return index_ >= words_.size(); }
+    const std::string& peek() const { return words_[index_]; }
+    const std::string& next() { return words_[index_++]; }
+
+    // The value after an option such as "-o OUT.png"; throws when it is missing.
+    const std::string& valueFor(const std::string& option);
+
+    // Parsers for option values; each throws an InputError naming `option`.
+    static int parsePositiveInt(const std::string& option, const std::string& text);
+    static double parseDouble(const std::string& option, const std::string& text);
+
+private:
+    const std::vector<std::string>& words_;
+    std::size_t index_ = 0;
+};
+
+}  // namespace rasterpipe::cli

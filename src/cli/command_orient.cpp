@@ -1,0 +1,14 @@
+// `rasterpipe orient`: not implemented yet (see the issue that owns it).
+#include <iostream>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+
+namespace rasterpipe::cli {
+
+int runOrient(const Arguments&) {
+    std::cerr << "rasterpipe orient: not implemented yet\n";
+    return kExitBadInput;
+}
+
+}  // namespace rasterpipe::cli

@@ -1,0 +1,61 @@
+// rasterpipe: the command-line tool. Dispatches to one function per subcommand and turns
+// the two kinds of failure into the documented exit codes (exit_codes.hpp).
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <rasterpipe/io/input_error.hpp>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: rasterpipe COMMAND [ARGS...]
+
+commands:
+  render SCENE -o OUT.png [--width W] [--height H] [--samples N] [--background #RRGGBB]
+                         render a JSON scene or a glTF 2.0 file to a PNG
+  orient SPEC [--to REPR,...] [--json] | orient --batch
+                         convert an orientation between every representation
+  compare ACTUAL EXPECTED [--fail X] [--failpercent P] [--hardfail X] [--warn X] [--json]
+                         compare two images the way golden-image tests do
+  trace SCENE --pixel X,Y | --triangle MESH:PRIMITIVE:INDEX
+                         follow a pixel or a triangle through every pipeline stage
+  stages SCENE -o DIR    write one picture per space of the pipeline
+
+exit codes: 0 success, 1 images differ (compare), 2 bad input, 3 internal error
+run 'rasterpipe COMMAND --help' for a command's options
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace rasterpipe::cli;
+    if (argc < 2) {
+        std::cerr << kUsage;
+        return kExitBadInput;
+    }
+    std::string command = argv[1];
+    Arguments args(argv + 2, argv + argc);
+    try {
+        if (command == "render") return runRender(args);
+        if (command == "orient") return runOrient(args);
+        if (command == "compare") return runCompare(args);
+        if (command == "trace") return runTrace(args);
+        if (command == "stages") return runStages(args);
+        if (command == "--help" || command == "-h" || command == "help") {
+            std::cout << kUsage;
+            return kExitSuccess;
+        }
+        std::cerr << "rasterpipe: unknown command '" << command << "'\n" << kUsage;
+        return kExitBadInput;
+    } catch (const rasterpipe::InputError& error) {
+        std::cerr << "rasterpipe " << command << ": " << error.what() << "\n";
+        return kExitBadInput;
+    } catch (const std::exception& error) {
+        std::cerr << "rasterpipe " << command << ": internal error: " << error.what() << "\n";
+        return kExitInternalError;
+    }
+}

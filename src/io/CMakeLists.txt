@@ -1,0 +1,2 @@
+add_library(rasterpipe_io STATIC atomic_output.cpp)
+target_link_libraries(rasterpipe_io PUBLIC rasterpipe_math PRIVATE rasterpipe_warnings)

@@ -1,0 +1,1 @@
+# Tests for this area are added by the issue that owns it.
