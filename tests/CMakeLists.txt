@@ -2,6 +2,7 @@
 # Labels: "unit" for library tests, "cli" for command-line contract tests, "golden" for
 # golden-image tests (ctest -L golden runs exactly those).
 include(GoogleTest)
+include(${PROJECT_SOURCE_DIR}/cmake/GoldenTest.cmake)
 
 # rasterpipe_add_unit_test(NAME SOURCES... LIBS lib...): one GoogleTest binary, its tests
 # registered individually with ctest under the label "unit".
