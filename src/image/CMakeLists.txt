@@ -1,1 +1,3 @@
-add_library(rasterpipe_image INTERFACE)
+add_library(rasterpipe_image STATIC color.cpp framebuffer.cpp png_output.cpp)
+target_link_libraries(rasterpipe_image PUBLIC rasterpipe_math rasterpipe_io
+  PRIVATE OpenImageIO::OpenImageIO rasterpipe_warnings)

@@ -1,1 +1,23 @@
-add_library(rasterpipe_pipeline INTERFACE)
+# The display pipeline: one stage per file (docs/architecture.md), the rasterizer back end,
+# and the CPU shader programs.
+add_library(rasterpipe_pipeline STATIC
+  object_to_world.cpp
+  world_to_eye.cpp
+  eye_to_clip.cpp
+  clip_to_frustum.cpp
+  perspective_divide.cpp
+  ndc_to_screen.cpp
+  primitive_assembly.cpp
+  back_face_cull.cpp
+  render.cpp
+  ${PROJECT_SOURCE_DIR}/src/raster/sample_pattern.cpp
+  ${PROJECT_SOURCE_DIR}/src/raster/triangle_setup.cpp
+  ${PROJECT_SOURCE_DIR}/src/raster/output_merger.cpp
+  ${PROJECT_SOURCE_DIR}/src/raster/reference_backend.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/camera.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/texture_sampling.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/base_color.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/unlit_shader.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/lambert_shader.cpp)
+target_include_directories(rasterpipe_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rasterpipe_pipeline PUBLIC rasterpipe_math rasterpipe_image PRIVATE rasterpipe_warnings)

@@ -1,0 +1,63 @@
+// The render target: colour (linear light, straight-alpha RGBA, float) and depth (float,
+// cleared to 1 = the far plane) for every sample of every pixel.
+//
+// Implements: per-sample storage for supersampling anti-aliasing (samples 1, 2, 4, 8, 16),
+// the box-filter resolve in linear light, the conversion to 8-bit sRGB.
+// Does not implement: compression of any kind, a stencil buffer.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <rasterpipe/math/vec.hpp>
+
+namespace rasterpipe {
+
+// A resolved image: one linear-light RGBA value per pixel, row 0 at the top.
+struct LinearImage {
+    int width = 0;
+    int height = 0;
+    std::vector<Vec4f> pixels;
+
+    const Vec4f& at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
+};
+
+// 8-bit sRGB-encoded pixels, interleaved, `channels` (3 or 4) per pixel.
+struct Srgb8Image {
+    int width = 0;
+    int height = 0;
+    int channels = 3;
+    std::vector<std::uint8_t> bytes;
+};
+
+class Framebuffer {
+public:
+    Framebuffer(int width, int height, int samplesPerPixel);
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+    int samplesPerPixel() const { return samples_; }
+
+    void clear(Vec4f linearColor, float depth = 1.0f);
+
+    Vec4f& color(int x, int y, int sample) { return color_[index(x, y, sample)]; }
+    const Vec4f& color(int x, int y, int sample) const { return color_[index(x, y, sample)]; }
+    float& depth(int x, int y, int sample) { return depth_[index(x, y, sample)]; }
+    float depth(int x, int y, int sample) const { return depth_[index(x, y, sample)]; }
+
+    // The mean of each pixel's samples, in linear light (a box filter over the pixel).
+    LinearImage resolve() const;
+
+private:
+    std::size_t index(int x, int y, int sample) const {
+        return (static_cast<std::size_t>(y) * width_ + x) * samples_ + sample;
+    }
+    int width_, height_, samples_;
+    std::vector<Vec4f> color_;
+    std::vector<float> depth_;
+};
+
+// Linear → 8-bit sRGB with the exact transfer function. RGB only when `withAlpha` is false.
+Srgb8Image encodeToSrgb8(const LinearImage& image, bool withAlpha);
+
+}  // namespace rasterpipe

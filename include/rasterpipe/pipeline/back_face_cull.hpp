@@ -1,0 +1,21 @@
+// Back-face culling, the last test before rasterization.
+//
+// Implements: the facing of a screen-space triangle from its snapped (fixed-point) signed
+// area, so that culling and rasterization can never disagree about a triangle's orientation.
+// Front faces are counter-clockwise in NDC (OpenGL and glTF default); a mirrored mesh
+// (negative-determinant model TM) swaps that. Zero-area triangles are always dropped.
+// Does not implement: glFrontFace/glCullFace state beyond what glTF needs (doubleSided).
+#pragma once
+
+#include <rasterpipe/pipeline/primitive_assembly.hpp>
+
+namespace rasterpipe {
+
+enum class Facing { Front, Back, Degenerate };
+
+Facing classifyFacing(const ScreenTriangle& triangle);
+
+// True when the triangle must not be drawn: degenerate, or back-facing and not double-sided.
+bool cullBackFace(const ScreenTriangle& triangle, bool doubleSided);
+
+}  // namespace rasterpipe

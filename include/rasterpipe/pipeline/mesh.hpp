@@ -1,0 +1,35 @@
+// The object-space input of the pipeline: a mesh as the scene loaders produce it.
+//
+// Implements: indexed triangle, line and point lists in object space (glTF strips, fans and
+// loops are expanded to lists by the loader, so every stage sees one topology per kind).
+// Does not implement: skinning or morph targets.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <rasterpipe/math/vec.hpp>
+
+namespace rasterpipe {
+
+enum class Topology { Triangles, Lines, Points };
+
+struct ObjectSpaceVertex {
+    Vec3d position;
+    Vec3d normal;           // may be zero: the shader then uses the face normal
+    Vec4f color{1, 1, 1, 1};  // linear-light RGBA (glTF COLOR_0), multiplied with the material
+    Vec2f texcoord;          // TEXCOORD_0
+    Vec2f texcoord1;         // TEXCOORD_1
+};
+
+struct ObjectSpaceMesh {
+    std::string name;
+    Topology topology = Topology::Triangles;
+    std::vector<ObjectSpaceVertex> vertices;
+    // Triangles: 3 indices each, counter-clockwise when seen from the front (glTF, OpenGL).
+    // Lines: 2 each. Points: 1 each.
+    std::vector<std::uint32_t> indices;
+};
+
+}  // namespace rasterpipe

@@ -1,0 +1,49 @@
+// The whole display pipeline for a scene (Parent ch. 2, "Display pipeline"): for every mesh
+// instance, object → world → eye → clip → frustum clipping → perspective divide → screen →
+// rasterization → fragment shading → framebuffer. Each arrow is one named stage function
+// (see docs/architecture.md); this file only strings them together.
+//
+// Implements: draw order (opaque and masked instances in scene order, then blended ones from
+// back to front by the eye-space depth of their bounding-box centre, glTF 2.0 §3.9.4), the
+// default lights, triangles, lines and points.
+// Does not implement: order-independent transparency (intersecting blended meshes can sort
+// wrongly, as in any per-object sort).
+#pragma once
+
+#include <cstdint>
+
+#include <rasterpipe/image/framebuffer.hpp>
+#include <rasterpipe/pipeline/object_to_world.hpp>
+#include <rasterpipe/raster/raster_backend.hpp>
+#include <rasterpipe/scene/scene.hpp>
+
+namespace rasterpipe {
+
+struct RenderOptions {
+    Precision precision = Precision::Double;
+    RasterBackend* backend = nullptr;  // the reference back end when null
+};
+
+struct PipelineCounts {
+    std::uint64_t trianglesSubmitted = 0;
+    std::uint64_t trianglesTriviallyAccepted = 0;
+    std::uint64_t trianglesTriviallyRejected = 0;
+    std::uint64_t trianglesClipped = 0;         // cut by at least one plane
+    std::uint64_t trianglesClippedAway = 0;     // nothing left after clipping
+    std::uint64_t trianglesCulled = 0;          // back-facing or degenerate after snapping
+    std::uint64_t screenTrianglesDrawn = 0;
+    RasterStatistics raster;
+};
+
+struct RenderResult {
+    Framebuffer framebuffer;
+    PipelineCounts counts;
+};
+
+RenderResult renderScene(const Scene& scene, const RenderOptions& options = {});
+
+// The lights a scene without lights gets: a key light from the upper left behind the
+// camera and an ambient term, both fixed to the camera (docs/scene-format.md).
+std::vector<Light> defaultLights(const Camera& camera);
+
+}  // namespace rasterpipe

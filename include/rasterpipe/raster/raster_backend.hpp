@@ -1,0 +1,79 @@
+// Stage 7 and 8: the rasterizer back end. It turns screen-space primitives into fragments,
+// runs the fragment shader and merges the result into the framebuffer (depth test, blend).
+//
+// This interface is the seam for faster back ends: a tiled, multi-threaded or SIMD back end
+// implements RasterBackend and keeps every earlier stage as it is. The reference back end
+// (makeReferenceBackend) is the straightforward one and stays available as the reference
+// path that tests and the debugger compare against.
+//
+// Contract every back end keeps: primitives are merged in submission order (so blending and
+// depth ties are deterministic), coverage follows the top-left rule at the sample positions
+// of sample_pattern.hpp, depth test is LESS against a buffer cleared to 1.
+// Does not implement: stencil, depth bias, logic ops.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+
+#include <rasterpipe/image/framebuffer.hpp>
+#include <rasterpipe/pipeline/primitive_assembly.hpp>
+#include <rasterpipe/raster/fragment_shader.hpp>
+
+namespace rasterpipe {
+
+enum class BlendMode {
+    Replace,    // opaque and alpha-masked materials
+    AlphaOver,  // straight-alpha "over": dst = src·a + dst·(1 − a)
+};
+
+struct DrawState {
+    const FragmentShader* shader = nullptr;
+    bool depthTest = true;
+    bool depthWrite = true;
+    BlendMode blend = BlendMode::Replace;
+};
+
+// A line segment in screen space (after clipping and the divide).
+struct ScreenLine {
+    std::array<ScreenVertex, 2> vertices;
+};
+
+struct RasterStatistics {
+    std::uint64_t trianglesRasterized = 0;
+    std::uint64_t fragmentsShaded = 0;     // pixels for which the shader ran
+    std::uint64_t fragmentsDiscarded = 0;  // … and discarded (alpha mask)
+    std::uint64_t samplesCovered = 0;
+    std::uint64_t samplesPassedDepth = 0;
+
+    RasterStatistics& operator+=(const RasterStatistics& o) {
+        trianglesRasterized += o.trianglesRasterized;
+        fragmentsShaded += o.fragmentsShaded;
+        fragmentsDiscarded += o.fragmentsDiscarded;
+        samplesCovered += o.samplesCovered;
+        samplesPassedDepth += o.samplesPassedDepth;
+        return *this;
+    }
+};
+
+class RasterBackend {
+public:
+    virtual ~RasterBackend() = default;
+    virtual const char* name() const = 0;
+
+    // Triangles must not be degenerate after snapping and must carry frontFacing
+    // (back_face_cull.hpp); every vertex lies inside the viewport up to rounding.
+    virtual RasterStatistics drawTriangles(std::span<const ScreenTriangle> triangles, const DrawState& state,
+                                           Framebuffer& target) = 0;
+    // One-pixel-wide lines: the pixel whose centre is nearest the line along the minor axis,
+    // for each pixel centre crossed along the major axis (half-open at the end point).
+    virtual RasterStatistics drawLines(std::span<const ScreenLine> lines, const DrawState& state,
+                                       Framebuffer& target) = 0;
+    // Points of size 1: the pixel that contains the point.
+    virtual RasterStatistics drawPoints(std::span<const ScreenVertex> points, const DrawState& state,
+                                        Framebuffer& target) = 0;
+};
+
+std::unique_ptr<RasterBackend> makeReferenceBackend();
+
+}  // namespace rasterpipe

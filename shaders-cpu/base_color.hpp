@@ -1,0 +1,25 @@
+// The base colour every material shader starts from (glTF 2.0 §3.9.2): base colour factor ×
+// base colour texture (sRGB-decoded on load) × COLOR_0, all in linear light; and the alpha
+// mode's discard (§3.9.4: MASK keeps a fragment when alpha ≥ alphaCutoff).
+#pragma once
+
+#include <rasterpipe/raster/fragment_shader.hpp>
+#include <rasterpipe/scene/material.hpp>
+
+namespace rasterpipe {
+
+// The texture coordinates of `binding`'s TEXCOORD set at this fragment, with derivatives.
+void bindingTexcoords(const TextureBinding& binding, const FragmentInput& input, Vec2f& uv, Vec2f& duvdx,
+                      Vec2f& duvdy);
+
+Vec4f materialBaseColor(const Material& material, const FragmentInput& input);
+
+Vec3f materialEmission(const Material& material, const FragmentInput& input);
+
+// True when the alpha mode removes this fragment.
+bool alphaModeDiscards(const Material& material, float alpha);
+
+// Alpha as written: 1 for OPAQUE (§3.9.4: "the alpha value is ignored").
+float alphaModeOutput(const Material& material, float alpha);
+
+}  // namespace rasterpipe

@@ -1,0 +1,37 @@
+#include "lambert_shader.hpp"
+
+#include <algorithm>
+
+#include "base_color.hpp"
+
+namespace rasterpipe {
+
+FragmentOutput LambertShader::shade(const FragmentInput& input) const {
+    Vec4f base = materialBaseColor(material_, input);
+    if (alphaModeDiscards(material_, base.w)) return {{}, true};
+    Vec3f n = input.varyings.normal();
+    n = lengthSquared(n) > 1e-12f ? normalize(n) : input.faceNormal;
+    if (!input.frontFacing) n = -n;
+    Vec3f irradiance{0, 0, 0};
+    for (const EyeSpaceLight& light : lights_) {
+        switch (light.kind) {
+            case EyeSpaceLight::Kind::Ambient: irradiance += light.radiance; break;
+            case EyeSpaceLight::Kind::Directional:
+                irradiance += light.radiance * std::max(0.0f, dot(n, light.towardsLight));
+                break;
+            case EyeSpaceLight::Kind::Point: {
+                Vec3f toLight = light.position - input.varyings.eyePosition();
+                float distanceSquared = std::max(lengthSquared(toLight), 1e-8f);
+                Vec3f l = toLight / std::sqrt(distanceSquared);
+                irradiance += light.radiance * (std::max(0.0f, dot(n, l)) / distanceSquared);
+                break;
+            }
+        }
+    }
+    Vec3f emission = materialEmission(material_, input);
+    return {{base.x * irradiance.x + emission.x, base.y * irradiance.y + emission.y,
+             base.z * irradiance.z + emission.z, alphaModeOutput(material_, base.w)},
+            false};
+}
+
+}  // namespace rasterpipe

@@ -1,0 +1,55 @@
+#include <rasterpipe/image/framebuffer.hpp>
+
+#include <algorithm>
+
+#include <rasterpipe/image/srgb.hpp>
+
+namespace rasterpipe {
+
+Framebuffer::Framebuffer(int width, int height, int samplesPerPixel)
+    : width_(width),
+      height_(height),
+      samples_(samplesPerPixel),
+      color_(static_cast<std::size_t>(width) * height * samplesPerPixel),
+      depth_(static_cast<std::size_t>(width) * height * samplesPerPixel, 1.0f) {}
+
+void Framebuffer::clear(Vec4f linearColor, float depth) {
+    std::fill(color_.begin(), color_.end(), linearColor);
+    std::fill(depth_.begin(), depth_.end(), depth);
+}
+
+LinearImage Framebuffer::resolve() const {
+    LinearImage image{width_, height_, std::vector<Vec4f>(static_cast<std::size_t>(width_) * height_)};
+    for (int y = 0; y < height_; ++y) {
+        for (int x = 0; x < width_; ++x) {
+            // Accumulate in double: 16 samples of float would round differently by sample order.
+            double r = 0, g = 0, b = 0, a = 0;
+            for (int s = 0; s < samples_; ++s) {
+                const Vec4f& c = color(x, y, s);
+                r += c.x;
+                g += c.y;
+                b += c.z;
+                a += c.w;
+            }
+            double inv = 1.0 / samples_;
+            image.pixels[static_cast<std::size_t>(y) * width_ + x] =
+                Vec4f{static_cast<float>(r * inv), static_cast<float>(g * inv), static_cast<float>(b * inv),
+                      static_cast<float>(a * inv)};
+        }
+    }
+    return image;
+}
+
+Srgb8Image encodeToSrgb8(const LinearImage& image, bool withAlpha) {
+    Srgb8Image out{image.width, image.height, withAlpha ? 4 : 3, {}};
+    out.bytes.reserve(static_cast<std::size_t>(image.width) * image.height * out.channels);
+    for (const Vec4f& p : image.pixels) {
+        out.bytes.push_back(quantizeUnorm8(encodeSrgb(p.x)));
+        out.bytes.push_back(quantizeUnorm8(encodeSrgb(p.y)));
+        out.bytes.push_back(quantizeUnorm8(encodeSrgb(p.z)));
+        if (withAlpha) out.bytes.push_back(quantizeUnorm8(p.w));
+    }
+    return out;
+}
+
+}  // namespace rasterpipe

@@ -1,0 +1,206 @@
+#include <rasterpipe/pipeline/render.hpp>
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+#include <rasterpipe/pipeline/back_face_cull.hpp>
+#include <rasterpipe/pipeline/clip_to_frustum.hpp>
+#include <rasterpipe/pipeline/eye_to_clip.hpp>
+#include <rasterpipe/pipeline/ndc_to_screen.hpp>
+#include <rasterpipe/pipeline/perspective_divide.hpp>
+#include <rasterpipe/pipeline/primitive_assembly.hpp>
+#include <rasterpipe/pipeline/world_to_eye.hpp>
+
+#include "shaders-cpu/lambert_shader.hpp"
+#include "shaders-cpu/unlit_shader.hpp"
+
+namespace rasterpipe {
+
+namespace {
+
+std::vector<EyeSpaceLight> lightsInEyeSpace(const std::vector<Light>& lights, const Mat4d& worldToEye) {
+    std::vector<EyeSpaceLight> out;
+    for (const Light& light : lights) {
+        EyeSpaceLight e;
+        e.radiance = light.color * light.intensity;
+        switch (light.kind) {
+            case Light::Kind::Ambient: e.kind = EyeSpaceLight::Kind::Ambient; break;
+            case Light::Kind::Directional:
+                e.kind = EyeSpaceLight::Kind::Directional;
+                e.towardsLight = Vec3f(normalize(-transformDirection(worldToEye, light.direction)));
+                break;
+            case Light::Kind::Point:
+                e.kind = EyeSpaceLight::Kind::Point;
+                e.position = Vec3f(transformPoint(worldToEye, light.position));
+                break;
+        }
+        out.push_back(e);
+    }
+    return out;
+}
+
+// Stages 1–3 for one instance.
+ClipSpaceMesh vertexStages(const MeshInstance& instance, const Mat4d& worldToEye, const Mat4d& eyeToClip,
+                           Precision precision) {
+    WorldSpaceMesh world = transformObjectToWorld(*instance.mesh, instance.modelToWorld, precision);
+    EyeSpaceMesh eye = transformWorldToEye(world, worldToEye);
+    return projectEyeToClip(eye, eyeToClip);
+}
+
+// Stages 4–6 and culling for the triangles of one instance.
+void triangleStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Viewport& viewport,
+                    bool doubleSided, std::vector<ScreenTriangle>& out, PipelineCounts& counts) {
+    std::array<ScreenTriangle, kMaxPolygonTriangles> pieces;
+    std::size_t triangleCount = mesh.indices.size() / 3;
+    for (std::size_t i = 0; i < triangleCount; ++i) {
+        ++counts.trianglesSubmitted;
+        ClipSpaceTriangle triangle = assembleClipSpaceTriangle(clip, mesh.indices, i);
+        ClippedPolygon clipped = clipToFrustum(triangle);
+        if (clipped.triviallyRejected) ++counts.trianglesTriviallyRejected;
+        if (clipped.triviallyAccepted) ++counts.trianglesTriviallyAccepted;
+        if (clipped.planesCut) ++counts.trianglesClipped;
+        if (clipped.count == 0) {
+            if (!clipped.triviallyRejected) ++counts.trianglesClippedAway;
+            continue;
+        }
+        ScreenPolygon screen = mapNdcToScreen(divideByW(clipped), viewport);
+        int n = triangulatePolygon(screen, pieces);
+        Vec3f faceNormal = eyeSpaceFaceNormal(triangle, clip.mirrored);
+        for (int k = 0; k < n; ++k) {
+            ScreenTriangle& t = pieces[k];
+            t.mirrored = clip.mirrored;
+            t.faceNormal = faceNormal;
+            t.primitiveIndex = static_cast<std::uint32_t>(i);
+            Facing facing = classifyFacing(t);
+            t.frontFacing = facing == Facing::Front;
+            if (cullBackFace(t, doubleSided)) {
+                ++counts.trianglesCulled;
+                continue;
+            }
+            out.push_back(t);
+        }
+    }
+}
+
+void lineStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Viewport& viewport,
+                std::vector<ScreenLine>& out) {
+    for (std::size_t i = 0; i + 1 < mesh.indices.size(); i += 2) {
+        ClipSpaceLine line{{clip.vertices.at(mesh.indices[i]), clip.vertices.at(mesh.indices[i + 1])}};
+        ClippedLine clipped = clipLineToFrustum(line);
+        if (!clipped.visible) continue;
+        ScreenLine s;
+        for (int k = 0; k < 2; ++k) {
+            const Vec4d& p = clipped.vertices[k].position;
+            NdcVertex ndc{p.xyz() / p.w, 1.0 / p.w, clipped.vertices[k].varyings};
+            s.vertices[k] = mapNdcVertexToScreen(ndc, viewport);
+        }
+        out.push_back(s);
+    }
+}
+
+void pointStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Viewport& viewport,
+                 std::vector<ScreenVertex>& out) {
+    for (std::uint32_t index : mesh.indices) {
+        const ClipSpaceVertex& v = clip.vertices.at(index);
+        if (!isPointInsideFrustum(v)) continue;
+        NdcVertex ndc{v.position.xyz() / v.position.w, 1.0 / v.position.w, v.varyings};
+        out.push_back(mapNdcVertexToScreen(ndc, viewport));
+    }
+}
+
+double eyeDepthOfCentre(const MeshInstance& instance, const Mat4d& worldToEye) {
+    Vec3d lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+    Vec3d hi = -lo;
+    for (const ObjectSpaceVertex& v : instance.mesh->vertices) {
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = std::min(lo[a], v.position[a]);
+            hi[a] = std::max(hi[a], v.position[a]);
+        }
+    }
+    Vec3d centre = instance.mesh->vertices.empty() ? Vec3d{} : (lo + hi) * 0.5;
+    return transformPoint(worldToEye * instance.modelToWorld, centre).z;
+}
+
+}  // namespace
+
+std::vector<Light> defaultLights(const Camera& camera) {
+    Light key;
+    key.kind = Light::Kind::Directional;
+    // Travelling from the upper left, behind the viewer, into the scene (eye space).
+    key.direction = normalize(transformDirection(camera.cameraToWorld, Vec3d{0.45, -0.65, -0.6}));
+    key.intensity = 0.85f;
+    Light ambient;
+    ambient.kind = Light::Kind::Ambient;
+    ambient.intensity = 0.2f;
+    return {key, ambient};
+}
+
+RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
+    std::unique_ptr<RasterBackend> ownBackend;
+    RasterBackend* backend = options.backend;
+    if (!backend) {
+        ownBackend = makeReferenceBackend();
+        backend = ownBackend.get();
+    }
+    RenderResult result{Framebuffer(scene.width, scene.height, scene.samples), {}};
+    result.framebuffer.clear(scene.background);
+
+    const Viewport viewport{scene.width, scene.height};
+    const Mat4d worldToEye = scene.camera.worldToEye();
+    const Mat4d eyeToClip = scene.camera.projection(static_cast<double>(scene.width) / scene.height);
+    const std::vector<EyeSpaceLight> lights =
+        lightsInEyeSpace(scene.lights.empty() ? defaultLights(scene.camera) : scene.lights, worldToEye);
+
+    // Opaque and masked first in scene order, then blended from far to near.
+    std::vector<const MeshInstance*> order;
+    std::vector<std::pair<double, const MeshInstance*>> blended;
+    for (const MeshInstance& instance : scene.instances) {
+        if (!instance.mesh) continue;
+        if (instance.material.alphaMode == AlphaMode::Blend) {
+            blended.emplace_back(eyeDepthOfCentre(instance, worldToEye), &instance);
+        } else {
+            order.push_back(&instance);
+        }
+    }
+    std::stable_sort(blended.begin(), blended.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& entry : blended) order.push_back(entry.second);
+
+    std::vector<ScreenTriangle> triangles;
+    std::vector<ScreenLine> lines;
+    std::vector<ScreenVertex> points;
+    for (const MeshInstance* instance : order) {
+        const Material& material = instance->material;
+        UnlitShader unlit(material);
+        LambertShader lambert(material, lights);
+        DrawState state;
+        state.shader = material.unlit ? static_cast<const FragmentShader*>(&unlit) : &lambert;
+        if (material.alphaMode == AlphaMode::Blend) {
+            state.blend = BlendMode::AlphaOver;
+            state.depthWrite = false;
+        }
+        ClipSpaceMesh clip = vertexStages(*instance, worldToEye, eyeToClip, options.precision);
+        const ObjectSpaceMesh& mesh = *instance->mesh;
+        switch (mesh.topology) {
+            case Topology::Triangles:
+                triangles.clear();
+                triangleStages(mesh, clip, viewport, material.doubleSided, triangles, result.counts);
+                result.counts.screenTrianglesDrawn += triangles.size();
+                result.counts.raster += backend->drawTriangles(triangles, state, result.framebuffer);
+                break;
+            case Topology::Lines:
+                lines.clear();
+                lineStages(mesh, clip, viewport, lines);
+                result.counts.raster += backend->drawLines(lines, state, result.framebuffer);
+                break;
+            case Topology::Points:
+                points.clear();
+                pointStages(mesh, clip, viewport, points);
+                result.counts.raster += backend->drawPoints(points, state, result.framebuffer);
+                break;
+        }
+    }
+    return result;
+}
+
+}  // namespace rasterpipe

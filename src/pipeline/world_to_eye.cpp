@@ -1,0 +1,32 @@
+#include <rasterpipe/pipeline/world_to_eye.hpp>
+
+namespace rasterpipe {
+
+namespace {
+
+EyeSpaceVertex makeEyeVertex(Vec3d eyePosition, Vec3d eyeNormal, Vec4f color, Vec2f texcoord, Vec2f texcoord1) {
+    EyeSpaceVertex e;
+    e.position = eyePosition;
+    e.varyings.setColor(color);
+    e.varyings.setTexcoord(texcoord);
+    e.varyings.setTexcoord1(texcoord1);
+    e.varyings.setNormal(Vec3f(normalize(eyeNormal)));
+    e.varyings.setEyePosition(Vec3f(eyePosition));
+    return e;
+}
+
+}  // namespace
+
+EyeSpaceMesh transformWorldToEye(const WorldSpaceMesh& mesh, const Mat4d& worldToEye) {
+    EyeSpaceMesh out;
+    out.mirrored = mesh.mirrored;
+    Mat3d normals = normalMatrix(worldToEye);
+    out.vertices.reserve(mesh.vertices.size());
+    for (const WorldSpaceVertex& w : mesh.vertices) {
+        out.vertices.push_back(makeEyeVertex(transformPoint(worldToEye, w.position), normals * w.normal, w.color,
+                                             w.texcoord, w.texcoord1));
+    }
+    return out;
+}
+
+}  // namespace rasterpipe

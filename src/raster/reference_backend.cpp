@@ -1,0 +1,170 @@
+// The reference back end: one triangle at a time, every pixel of its bounding box, every
+// sample of each pixel tested with exact integer edge functions. Slow on purpose: it is
+// the definition the other back ends are checked against, and easy to step through.
+#include <rasterpipe/raster/raster_backend.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include <rasterpipe/raster/output_merger.hpp>
+#include <rasterpipe/raster/sample_pattern.hpp>
+#include <rasterpipe/raster/triangle_setup.hpp>
+
+namespace rasterpipe {
+
+namespace {
+
+class ReferenceBackend final : public RasterBackend {
+public:
+    const char* name() const override { return "reference"; }
+
+    RasterStatistics drawTriangles(std::span<const ScreenTriangle> triangles, const DrawState& state,
+                                   Framebuffer& target) override {
+        RasterStatistics stats;
+        for (const ScreenTriangle& t : triangles) drawTriangle(t, state, target, stats);
+        return stats;
+    }
+
+    RasterStatistics drawLines(std::span<const ScreenLine> lines, const DrawState& state, Framebuffer& target) override;
+    RasterStatistics drawPoints(std::span<const ScreenVertex> points, const DrawState& state,
+                                Framebuffer& target) override;
+
+private:
+    void drawTriangle(const ScreenTriangle& triangle, const DrawState& state, Framebuffer& target,
+                      RasterStatistics& stats);
+};
+
+void ReferenceBackend::drawTriangle(const ScreenTriangle& triangle, const DrawState& state, Framebuffer& target,
+                                    RasterStatistics& stats) {
+    TriangleSetup setup = setupTriangle(triangle);
+    if (setup.doubleArea == 0) return;
+    ++stats.trianglesRasterized;
+    const auto pattern = samplePattern(target.samplesPerPixel());
+    const int samples = static_cast<int>(pattern.size());
+    int x0 = std::max(setup.minX, 0), x1 = std::min(setup.maxX, target.width() - 1);
+    int y0 = std::max(setup.minY, 0), y1 = std::min(setup.maxY, target.height() - 1);
+    float sampleDepths[kMaxSamplesPerPixel];
+    for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+            std::uint32_t coverage = 0;
+            for (int s = 0; s < samples; ++s) {
+                FixedPoint2 p = samplePosition(x, y, pattern[s].x, pattern[s].y);
+                if (!coversPoint(setup, p)) continue;
+                coverage |= 1u << s;
+                sampleDepths[s] = static_cast<float>(interpolateDepth(setup, barycentricAt(setup, p)));
+            }
+            if (coverage == 0) continue;
+            stats.samplesCovered += static_cast<std::uint64_t>(std::popcount(coverage));
+            std::uint32_t passed = depthTestSamples(target, x, y, coverage, sampleDepths, state);
+            if (passed == 0) continue;
+
+            // Shade once per pixel at its centre (extrapolated when only other samples are
+            // covered, as MSAA does without centroid sampling).
+            FixedPoint2 centre = samplePosition(x, y, 0, 0);
+            Vec3d lambda = barycentricAt(setup, centre);
+            FragmentInput input;
+            input.x = x;
+            input.y = y;
+            input.varyings = interpolateVaryings(setup, lambda);
+            input.frontFacing = triangle.frontFacing;
+            input.faceNormal = triangle.faceNormal;
+            Vec2f dx0, dx1, dy0, dy1;
+            interpolateTexcoords(setup, barycentricAt(setup, samplePosition(x + 1, y, 0, 0)), dx0, dx1);
+            interpolateTexcoords(setup, barycentricAt(setup, samplePosition(x, y + 1, 0, 0)), dy0, dy1);
+            input.texcoordDx = dx0 - input.varyings.texcoord();
+            input.texcoordDy = dy0 - input.varyings.texcoord();
+            input.texcoord1Dx = dx1 - input.varyings.texcoord1();
+            input.texcoord1Dy = dy1 - input.varyings.texcoord1();
+
+            FragmentOutput out = state.shader->shade(input);
+            ++stats.fragmentsShaded;
+            if (out.discard) {
+                ++stats.fragmentsDiscarded;
+                continue;
+            }
+            stats.samplesPassedDepth += static_cast<std::uint64_t>(std::popcount(passed));
+            writeSamples(target, x, y, passed, sampleDepths, out.color, state);
+        }
+    }
+}
+
+// Shades and merges a fragment that covers every sample of pixel (x, y) at one depth.
+void mergeWholePixel(Framebuffer& target, int x, int y, double depth, const Varyings& varyings,
+                     const DrawState& state, RasterStatistics& stats) {
+    if (x < 0 || y < 0 || x >= target.width() || y >= target.height()) return;
+    float sampleDepths[kMaxSamplesPerPixel];
+    std::fill(sampleDepths, sampleDepths + kMaxSamplesPerPixel, static_cast<float>(std::clamp(depth, 0.0, 1.0)));
+    std::uint32_t coverage = (1u << target.samplesPerPixel()) - 1u;
+    stats.samplesCovered += static_cast<std::uint64_t>(target.samplesPerPixel());
+    std::uint32_t passed = depthTestSamples(target, x, y, coverage, sampleDepths, state);
+    if (passed == 0) return;
+    FragmentInput input;
+    input.x = x;
+    input.y = y;
+    input.varyings = varyings;
+    input.faceNormal = varyings.normal();
+    FragmentOutput out = state.shader->shade(input);
+    ++stats.fragmentsShaded;
+    if (out.discard) {
+        ++stats.fragmentsDiscarded;
+        return;
+    }
+    stats.samplesPassedDepth += static_cast<std::uint64_t>(std::popcount(passed));
+    writeSamples(target, x, y, passed, sampleDepths, out.color, state);
+}
+
+// Perspective-correct blend of the two end points at parameter t along the screen segment.
+Varyings blendLineVaryings(const ScreenLine& line, double t, double& depth) {
+    const ScreenVertex& a = line.vertices[0];
+    const ScreenVertex& b = line.vertices[1];
+    depth = a.depth + (b.depth - a.depth) * t;
+    double qa = (1 - t) * a.inverseW, qb = t * b.inverseW;
+    double tCorrected = qb / (qa + qb);
+    return lerpVaryings(a.varyings, b.varyings, tCorrected);
+}
+
+RasterStatistics ReferenceBackend::drawLines(std::span<const ScreenLine> lines, const DrawState& state,
+                                             Framebuffer& target) {
+    RasterStatistics stats;
+    for (const ScreenLine& line : lines) {
+        Vec2d a = line.vertices[0].position, b = line.vertices[1].position;
+        Vec2d d = b - a;
+        bool xMajor = std::abs(d.x) >= std::abs(d.y);
+        double major0 = xMajor ? a.x : a.y, major1 = xMajor ? b.x : b.y;
+        double length = major1 - major0;
+        if (length == 0) continue;
+        // Pixel centres c + 0.5 with major0 ≤ c + 0.5 < major1 (or the reverse direction).
+        double lo = std::min(major0, major1), hi = std::max(major0, major1);
+        int first = static_cast<int>(std::ceil(lo - 0.5));
+        int last = static_cast<int>(std::ceil(hi - 0.5)) - 1;
+        for (int i = first; i <= last; ++i) {
+            double t = (i + 0.5 - major0) / length;
+            double minor = xMajor ? a.y + d.y * t : a.x + d.x * t;
+            int j = static_cast<int>(std::floor(minor));
+            double depth = 0;
+            Varyings v = blendLineVaryings(line, t, depth);
+            if (xMajor) {
+                mergeWholePixel(target, i, j, depth, v, state, stats);
+            } else {
+                mergeWholePixel(target, j, i, depth, v, state, stats);
+            }
+        }
+    }
+    return stats;
+}
+
+RasterStatistics ReferenceBackend::drawPoints(std::span<const ScreenVertex> points, const DrawState& state,
+                                              Framebuffer& target) {
+    RasterStatistics stats;
+    for (const ScreenVertex& p : points) {
+        mergeWholePixel(target, static_cast<int>(std::floor(p.position.x)), static_cast<int>(std::floor(p.position.y)),
+                        p.depth, p.varyings, state, stats);
+    }
+    return stats;
+}
+
+}  // namespace
+
+std::unique_ptr<RasterBackend> makeReferenceBackend() { return std::make_unique<ReferenceBackend>(); }
+
+}  // namespace rasterpipe

@@ -1,0 +1,96 @@
+// Texture sampling as the OpenGL 4.6 specification defines it (§8.14 "Texture
+// Minification", §8.14.2 "Coordinate Wrapping and Texel Selection"), which is what glTF 2.0
+// samplers refer to.
+#include <rasterpipe/scene/texture.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rasterpipe {
+
+namespace {
+
+int wrapTexel(int i, int size, TextureWrap wrap) {
+    switch (wrap) {
+        case TextureWrap::ClampToEdge: return std::clamp(i, 0, size - 1);
+        case TextureWrap::MirroredRepeat: {
+            int period = 2 * size;
+            int m = ((i % period) + period) % period;
+            return m < size ? m : period - 1 - m;
+        }
+        case TextureWrap::Repeat:
+        default: return ((i % size) + size) % size;
+    }
+}
+
+const Vec4f& texel(const TextureLevel& level, int i, int j, const TextureSampler& sampler) {
+    int x = wrapTexel(i, level.width, sampler.wrapS);
+    int y = wrapTexel(j, level.height, sampler.wrapT);
+    return level.texels[static_cast<std::size_t>(y) * level.width + x];
+}
+
+// glTF UV (0, 0) is the top-left of the image (§3.8.1), i.e. texel row 0: no flip.
+Vec4f sampleLevel(const TextureLevel& level, Vec2f uv, bool linear, const TextureSampler& sampler) {
+    double u = static_cast<double>(uv.x) * level.width;
+    double v = static_cast<double>(uv.y) * level.height;
+    if (!linear) {
+        return texel(level, static_cast<int>(std::floor(u)), static_cast<int>(std::floor(v)), sampler);
+    }
+    double uc = u - 0.5, vc = v - 0.5;
+    int i0 = static_cast<int>(std::floor(uc)), j0 = static_cast<int>(std::floor(vc));
+    float a = static_cast<float>(uc - i0), b = static_cast<float>(vc - j0);
+    Vec4f t00 = texel(level, i0, j0, sampler), t10 = texel(level, i0 + 1, j0, sampler);
+    Vec4f t01 = texel(level, i0, j0 + 1, sampler), t11 = texel(level, i0 + 1, j0 + 1, sampler);
+    return (t00 * (1 - a) + t10 * a) * (1 - b) + (t01 * (1 - a) + t11 * a) * b;
+}
+
+}  // namespace
+
+Vec2f applyTextureTransform(const TextureTransform& transform, Vec2f uv, bool withOffset) {
+    if (!transform.present) return uv;
+    float c = std::cos(transform.rotation), s = std::sin(transform.rotation);
+    Vec2f scaled{uv.x * transform.scale.x, uv.y * transform.scale.y};
+    // KHR_texture_transform's rotation matrix: [cos sin; −sin cos] applied to (u, v).
+    Vec2f rotated{c * scaled.x + s * scaled.y, -s * scaled.x + c * scaled.y};
+    return withOffset ? rotated + transform.offset : rotated;
+}
+
+Vec4f sampleTexture(const TextureBinding& binding, Vec2f uv, Vec2f duvdx, Vec2f duvdy) {
+    if (!binding.texture || binding.texture->levels.empty()) return {1, 1, 1, 1};
+    const Texture& texture = *binding.texture;
+    const TextureSampler& sampler = binding.sampler;
+    const TextureLevel& base = texture.levels[0];
+    // Scale factor ρ (OpenGL §8.14.1): the larger footprint of one pixel step, in texels.
+    double dx = std::hypot(duvdx.x * base.width, duvdx.y * base.height);
+    double dy = std::hypot(duvdy.x * base.width, duvdy.y * base.height);
+    double rho = std::max(dx, dy);
+    double lambda = rho > 0 ? std::log2(rho) : -1.0;
+    if (lambda <= 0) {
+        return sampleLevel(base, uv, sampler.magFilter != TextureFilter::Nearest, sampler);
+    }
+    TextureFilter f = sampler.minFilter;
+    bool linearWithin = f == TextureFilter::Linear || f == TextureFilter::LinearMipmapNearest ||
+                        f == TextureFilter::LinearMipmapLinear;
+    int maxLevel = static_cast<int>(texture.levels.size()) - 1;
+    switch (f) {
+        case TextureFilter::Nearest:
+        case TextureFilter::Linear: return sampleLevel(base, uv, linearWithin, sampler);
+        case TextureFilter::NearestMipmapNearest:
+        case TextureFilter::LinearMipmapNearest: {
+            // §8.14.3: level ⌈λ + ½⌉ − 1 (nearest level, ties to the finer).
+            int level = std::clamp(static_cast<int>(std::ceil(lambda + 0.5)) - 1, 0, maxLevel);
+            return sampleLevel(texture.levels[level], uv, linearWithin, sampler);
+        }
+        default: {
+            double clamped = std::min(lambda, static_cast<double>(maxLevel));
+            int lo = static_cast<int>(std::floor(clamped));
+            int hi = std::min(lo + 1, maxLevel);
+            float frac = static_cast<float>(clamped - lo);
+            Vec4f a = sampleLevel(texture.levels[lo], uv, linearWithin, sampler);
+            Vec4f b = sampleLevel(texture.levels[hi], uv, linearWithin, sampler);
+            return a * (1 - frac) + b * frac;
+        }
+    }
+}
+
+}  // namespace rasterpipe
