@@ -10,3 +10,4 @@ target_link_libraries(rasterpipe PRIVATE
   rasterpipe_scene rasterpipe_pipeline rasterpipe_image rasterpipe_io
   rasterpipe_orientation rasterpipe_compare rasterpipe_gltf rasterpipe_debug
   rasterpipe_warnings)
+target_link_libraries(rasterpipe PRIVATE nlohmann_json::nlohmann_json)

@@ -1,14 +1,369 @@
-// `rasterpipe orient`: not implemented yet (see the issue that owns it).
+// `rasterpipe orient`: convert an orientation between every representation of Parent ch. 2
+// (docs/orientation.md has the full contract; spec.hpp the SPEC and REPR syntax).
+//
+//   rasterpipe orient SPEC [--to REPR[,REPR...]] [--json]   one rotation, table or JSON
+//   rasterpipe orient --batch                               JSON lines on stdin → stdout
+//
+// Batch mode answers every input line with exactly one output line, in order, flushed at
+// once (so it can run as a co-process); a bad line gets {"error": "..."} and processing goes
+// on. Exit codes: 0 when all input was read (even if some lines were errors), 2 for a bad
+// command line, a bad SPEC or --to value in single mode, or unreadable stdin.
+#include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/math/angles.hpp>
+#include <rasterpipe/orientation/gimbal_lock.hpp>
+#include <rasterpipe/orientation/spec.hpp>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
 namespace rasterpipe::cli {
 
-int runOrient(const Arguments&) {
-    std::cerr << "rasterpipe orient: not implemented yet\n";
+namespace {
+
+constexpr const char* kOrientUsage = R"(usage: rasterpipe orient SPEC [--to REPR[,REPR...]] [--json]
+       rasterpipe orient --batch
+
+SPEC  matrix:m00,m01,m02,m10,m11,m12,m20,m21,m22   row-major, P' = R P
+      quat:s,x,y,z                                 [s, v], normalized
+      axis-angle:deg,ax,ay,az                      axis normalized
+      expmap:vx,vy,vz                              radians * unit axis
+      fixed-ORDER:a,b,c   euler-ORDER:a,b,c        degrees
+ORDER xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz
+REPR  matrix quat axis-angle expmap fixed-ORDER euler-ORDER (default: all)
+
+--json   one JSON object, the same as a --batch output line
+--batch  JSON lines on stdin, one JSON line out per line in:
+           {"from": SPEC, "to": [REPR, ...]}
+           {"op": "slerp", "a": SPEC, "b": SPEC, "t": T, "to": [...]}
+           {"op": "compose", "a": SPEC, "b": SPEC, "to": [...]}   (b first, then a)
+         bad lines give {"error": "..."}; an "id" member is copied to the output
+)";
+
+// One orientation request, single or batch.
+struct Request {
+    Orientation orientation;
+    std::vector<Representation> outputs;
+};
+
+// Full double precision: 17 significant digits round-trip every double. -0 prints as 0.
+std::string formatExact(double value) {
+    char buffer[32];
+    auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value + 0.0, std::chars_format::general, 17);
+    (void)error;  // 32 characters always suffice for 17 digits and an exponent
+    return std::string(buffer, end);
+}
+
+std::string formatReadable(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.10g", value + 0.0);
+    return buffer;
+}
+
+std::string jsonString(const std::string& text) {
+    return nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+// {"id": …, "REPR": [numbers], …} on one line.
+std::string jsonLine(const Request& request, const nlohmann::json* id) {
+    std::string line = "{";
+    bool first = true;
+    auto key = [&](const std::string& name) {
+        if (!first) line += ",";
+        first = false;
+        line += jsonString(name);
+        line += ":";
+    };
+    if (id != nullptr) {
+        key("id");
+        line += id->dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    }
+    for (const Representation& representation : request.outputs) {
+        key(representationName(representation));
+        line += "[";
+        std::vector<double> values = representationValues(request.orientation, representation);
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            if (i > 0) line += ",";
+            line += formatExact(values[i]);
+        }
+        line += "]";
+    }
+    line += "}";
+    return line;
+}
+
+std::string errorLine(const std::string& problem, const nlohmann::json* id) {
+    std::string line = "{";
+    if (id != nullptr) {
+        line += "\"id\":";
+        line += id->dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        line += ",";
+    }
+    line += "\"error\":";
+    line += jsonString(problem);
+    line += "}";
+    return line;
+}
+
+void addOutput(std::vector<Representation>& outputs, const Representation& representation) {
+    for (const Representation& existing : outputs)
+        if (existing == representation) return;
+    outputs.push_back(representation);
+}
+
+// "matrix,quat,fixed-xyz" → representations (duplicates once, in first-seen order).
+std::vector<Representation> parseRepresentationList(std::string_view list) {
+    std::vector<Representation> outputs;
+    std::size_t start = 0;
+    while (true) {
+        std::size_t comma = list.find(',', start);
+        std::string_view name = list.substr(start, comma == std::string_view::npos ? list.npos : comma - start);
+        addOutput(outputs, parseRepresentation(name));
+        if (comma == std::string_view::npos) break;
+        start = comma + 1;
+    }
+    return outputs;
+}
+
+// ---- batch ----------------------------------------------------------------------------
+
+// A problem with one batch line; `place` prefixes the message ("from", "to[2]" …).
+struct LineError {
+    std::string message;
+};
+
+[[noreturn]] void lineError(const std::string& place, const std::string& problem) {
+    throw LineError{place.empty() ? problem : place + ": " + problem};
+}
+
+Orientation specMember(const nlohmann::json& object, const char* name) {
+    auto it = object.find(name);
+    if (it == object.end()) lineError("", std::string("missing \"") + name + "\"");
+    if (!it->is_string()) lineError(name, "expected a SPEC string such as \"fixed-xyz:10,20,30\"");
+    try {
+        return parseOrientation(it->get<std::string>());
+    } catch (const InputError& error) {
+        lineError(name, error.problem());
+    }
+}
+
+Request batchRequest(const nlohmann::json& object) {
+    static const char* const kKnownKeys[] = {"from", "op", "a", "b", "t", "to", "id"};
+    for (auto it = object.begin(); it != object.end(); ++it) {
+        bool known = false;
+        for (const char* name : kKnownKeys) known = known || it.key() == name;
+        if (!known) lineError("", "unknown key \"" + it.key() + "\" (expected from, op, a, b, t, to, id)");
+    }
+    Request request;
+    auto to = object.find("to");
+    if (to == object.end()) {
+        request.outputs = allRepresentations();
+    } else {
+        if (!to->is_array()) lineError("to", "expected an array of representation names");
+        for (std::size_t i = 0; i < to->size(); ++i) {
+            std::string place = "to[" + std::to_string(i) + "]";
+            if (!(*to)[i].is_string()) lineError(place, "expected a representation name");
+            try {
+                addOutput(request.outputs, parseRepresentation((*to)[i].get<std::string>()));
+            } catch (const InputError& error) {
+                lineError(place, error.problem());
+            }
+        }
+    }
+    auto op = object.find("op");
+    if (op == object.end()) {
+        for (const char* name : {"a", "b", "t"})
+            if (object.contains(name)) lineError("", std::string("\"") + name + "\" needs \"op\"");
+        request.orientation = specMember(object, "from");
+        return request;
+    }
+    if (!op->is_string()) lineError("op", "expected \"slerp\" or \"compose\"");
+    std::string operation = op->get<std::string>();
+    if (operation != "slerp" && operation != "compose")
+        lineError("op", "unknown operation \"" + operation + "\" (expected \"slerp\" or \"compose\")");
+    if (object.contains("from")) lineError("", "\"from\" is not used with \"op\"; give \"a\" and \"b\"");
+    Orientation a = specMember(object, "a");
+    Orientation b = specMember(object, "b");
+    if (operation == "compose") {
+        if (object.contains("t")) lineError("", "\"t\" is only used with \"op\": \"slerp\"");
+        request.orientation = compose(a, b);
+        return request;
+    }
+    auto t = object.find("t");
+    if (t == object.end()) lineError("", "missing \"t\"");
+    if (!t->is_number()) lineError("t", "expected a number");
+    double parameter = t->get<double>();
+    if (!std::isfinite(parameter)) lineError("t", "NaN or infinite value");
+    request.orientation = slerp(a, b, parameter);
+    return request;
+}
+
+std::string batchLine(std::string_view line) {
+    std::size_t first = line.find_first_not_of(" \t");
+    if (first == std::string_view::npos) return errorLine("empty line", nullptr);
+    nlohmann::json object;
+    try {
+        object = nlohmann::json::parse(line);
+    } catch (const nlohmann::json::parse_error& error) {
+        std::string what = error.what();
+        std::size_t bracket = what.find("] ");
+        return errorLine("not valid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)),
+                         nullptr);
+    }
+    if (!object.is_object()) return errorLine("expected a JSON object", nullptr);
+    const nlohmann::json* id = object.contains("id") ? &object["id"] : nullptr;
+    try {
+        return jsonLine(batchRequest(object), id);
+    } catch (const LineError& error) {
+        return errorLine(error.message, id);
+    }
+}
+
+int runBatch() {
+    std::string line;
+    while (std::getline(std::cin, line)) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF input
+        std::cout << batchLine(line) << '\n' << std::flush;
+    }
+    if (std::cin.bad()) {
+        std::cerr << "rasterpipe orient: --batch: error reading standard input\n";
+        return kExitBadInput;
+    }
+    return kExitSuccess;
+}
+
+// ---- single ---------------------------------------------------------------------------
+
+void printTable(const Request& request, const std::string& spec) {
+    constexpr int kNameWidth = 12;
+    std::cout << "orientation " << spec << "\n";
+    for (const Representation& representation : request.outputs) {
+        std::string name = representationName(representation);
+        std::vector<double> values = representationValues(request.orientation, representation);
+        std::string unit;
+        switch (representation.kind) {
+            case Representation::Kind::Matrix: unit = "row-major, P' = R P"; break;
+            case Representation::Kind::Quaternion: unit = "[s, x, y, z]"; break;
+            case Representation::Kind::AxisAngle: unit = "[degrees, unit axis]"; break;
+            case Representation::Kind::ExpMap: unit = "radians * unit axis"; break;
+            default: unit = "degrees"; break;
+        }
+        std::size_t perRow = representation.kind == Representation::Kind::Matrix ? 3 : values.size();
+        for (std::size_t i = 0; i < values.size(); i += perRow) {
+            std::string row = i == 0 ? name : "";
+            row.resize(kNameWidth, ' ');
+            for (std::size_t j = i; j < i + perRow; ++j) {
+                std::string number = formatReadable(values[j]);
+                row += std::string(number.size() < 18 ? 18 - number.size() : 1, ' ') + number;
+            }
+            if (i == 0) row += "   " + unit;
+            std::cout << row << "\n";
+        }
+    }
+}
+
+void warnAboutGimbalLock(const Request& request, const std::string& spec) {
+    using Kind = Representation::Kind;
+    auto analyze = [](const Representation& representation, Vec3d anglesDegrees, double nearDegrees) {
+        Vec3d radiansTriple{radians(anglesDegrees.x), radians(anglesDegrees.y), radians(anglesDegrees.z)};
+        return representation.kind == Kind::Fixed
+                   ? analyzeGimbalLock(FixedAnglesd{representation.order, radiansTriple}, nearDegrees)
+                   : analyzeGimbalLock(EulerAnglesd{representation.order, radiansTriple}, nearDegrees);
+    };
+    // The input triple as typed (not its canonical form): warn within kNearGimbalLockDegrees.
+    SpecText input = splitSpec(spec);  // already parsed once: cannot throw here
+    bool inputIsTriple = input.representation.kind == Kind::Fixed || input.representation.kind == Kind::Euler;
+    if (inputIsTriple) {
+        Vec3d angles{input.values[0], input.values[1], input.values[2]};
+        auto report = analyze(input.representation, angles, kNearGimbalLockDegrees);
+        if (report.nearLock)
+            std::cerr << "rasterpipe orient: warning: "
+                      << describeGimbalLock(report, representationName(input.representation), angles) << "\n";
+    }
+    // Output triples exactly at lock: their 1st/3rd split is the lock rule's, not unique.
+    for (const Representation& representation : request.outputs) {
+        if (representation.kind != Kind::Fixed && representation.kind != Kind::Euler) continue;
+        if (inputIsTriple && input.representation == representation) continue;
+        std::vector<double> v = representationValues(request.orientation, representation);
+        Vec3d angles{v[0], v[1], v[2]};
+        auto report = analyze(representation, angles, kAtGimbalLockDegrees);
+        if (report.atLock)
+            std::cerr << "rasterpipe orient: note: " << representationName(representation)
+                      << " is at gimbal lock for this orientation; only the "
+                      << (report.sumMatters ? "sum" : "difference") << " of its 1st and 3rd angles is defined, and "
+                      << (representation.kind == Kind::Fixed ? "the 3rd angle" : "the 1st angle")
+                      << " is printed as 0\n";
+    }
+}
+
+int usageError(const std::string& problem) {
+    std::cerr << "rasterpipe orient: " << problem << "\n" << kOrientUsage;
     return kExitBadInput;
+}
+
+}  // namespace
+
+int runOrient(const Arguments& args) {
+    bool batch = false, json = false, sawTo = false;
+    std::string spec, toList;
+    bool haveSpec = false;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& word = args[i];
+        if (word == "--help" || word == "-h") {
+            std::cout << kOrientUsage;
+            return kExitSuccess;
+        } else if (word == "--batch") {
+            batch = true;
+        } else if (word == "--json") {
+            json = true;
+        } else if (word == "--to") {
+            if (i + 1 >= args.size()) return usageError("--to expects a list of representations");
+            if (sawTo) toList += ",";
+            toList += args[++i];
+            sawTo = true;
+        } else if (word.size() > 1 && word[0] == '-' && !(word[1] >= '0' && word[1] <= '9')) {
+            return usageError("unknown option '" + word + "'");
+        } else if (haveSpec) {
+            return usageError("only one SPEC, got '" + spec + "' and '" + word + "'");
+        } else {
+            spec = word;
+            haveSpec = true;
+        }
+    }
+    if (batch) {
+        if (haveSpec || json || sawTo)
+            return usageError("--batch reads every request from standard input; it takes no SPEC, --to or --json");
+        return runBatch();
+    }
+    if (!haveSpec) return usageError("expected a SPEC such as 'fixed-xyz:0,90,0'");
+
+    Request request;
+    try {
+        request.orientation = parseOrientation(spec);
+    } catch (const InputError& error) {
+        throw InputError("", spec, error.problem());
+    }
+    try {
+        request.outputs = sawTo ? parseRepresentationList(toList) : allRepresentations();
+    } catch (const InputError& error) {
+        throw InputError("", "--to", error.problem());
+    }
+    if (json) {
+        std::cout << jsonLine(request, nullptr) << "\n";
+    } else {
+        printTable(request, spec);
+    }
+    warnAboutGimbalLock(request, spec);
+    return kExitSuccess;
 }
 
 }  // namespace rasterpipe::cli

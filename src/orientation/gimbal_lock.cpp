@@ -17,7 +17,14 @@ std::string formatNumber(double value) {
 std::string formatVector(Vec3d v) {
     // Axes at lock are coordinate axes up to rounding; print 1e-17 as 0.
     auto clean = [](double x) { return std::abs(x) < 1e-12 ? 0.0 : x; };
-    return "(" + formatNumber(clean(v.x)) + ", " + formatNumber(clean(v.y)) + ", " + formatNumber(clean(v.z)) + ")";
+    std::string text = "(";  // built by += : GCC 12's -Wrestrict misfires on "literal" + string
+    text += formatNumber(clean(v.x));
+    text += ", ";
+    text += formatNumber(clean(v.y));
+    text += ", ";
+    text += formatNumber(clean(v.z));
+    text += ")";
+    return text;
 }
 
 }  // namespace

@@ -70,6 +70,13 @@ struct Orientation {
 // problem) on a wrong count, NaN/Inf, zero quaternion or axis, or a non-rotation matrix.
 Orientation orientationFromValues(const Representation& representation, const std::vector<double>& values);
 
+// A SPEC split into its representation and numbers, not yet checked for count or range.
+struct SpecText {
+    Representation representation;
+    std::vector<double> values;
+};
+SpecText splitSpec(std::string_view spec);
+
 // Parses a SPEC string ("fixed-xyz:10,20,30"). Throws InputError("", "", problem).
 Orientation parseOrientation(std::string_view spec);
 
