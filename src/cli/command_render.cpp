@@ -1,2 +1,165 @@
+// `rasterpipe render SCENE -o OUT.png [options]`: the whole pipeline, scene file to image.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include <rasterpipe/gltf/gltf_scene.hpp>
+#include <rasterpipe/image/color.hpp>
+#include <rasterpipe/image/png_output.hpp>
+#include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/pipeline/render.hpp>
+#include <rasterpipe/raster/fixed_point.hpp>
+#include <rasterpipe/raster/sample_pattern.hpp>
+#include <rasterpipe/scene/json_scene.hpp>
+
+#include "arguments.hpp"
 #include "commands.hpp"
-namespace rasterpipe::cli { int runRender(const Arguments&) { return 2; } }
+#include "exit_codes.hpp"
+
+namespace rasterpipe::cli {
+
+namespace {
+
+constexpr const char* kRenderUsage = R"(usage: rasterpipe render SCENE -o OUT.png [options]
+
+SCENE is a JSON scene (.json, docs/scene-format.md) or a glTF 2.0 file (.gltf, .glb).
+
+options:
+  -o, --output OUT.png     the image to write (written atomically: no partial file, ever)
+  --width W, --height H    image size in pixels (1..16384); giving only one keeps the
+                           scene's aspect ratio
+  --samples N              samples per pixel: 1 (no anti-aliasing), 2, 4, 8 or 16
+  --background COLOR       #RRGGBB or #RRGGBBAA (sRGB); with alpha < FF the PNG has alpha
+  --precision double|float double (default) composes transforms and eye-space positions in
+                           double; float rounds world positions to float, to show the
+                           single-precision jitter of scenes far from the origin
+  --scene N                glTF: render scene N instead of the default scene
+  --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
+  -q, --quiet              print nothing on success
+
+exit codes: 0 written, 2 bad input (nothing written), 3 internal error
+)";
+
+struct RenderCommandOptions {
+    std::string scenePath;
+    std::string outputPath;
+    std::optional<int> width, height, samples;
+    std::optional<Vec4f> background;
+    Precision precision = Precision::Double;
+    GltfLoadOptions gltf;
+    bool quiet = false;
+};
+
+RenderCommandOptions parseRenderArguments(const Arguments& args) {
+    RenderCommandOptions o;
+    ArgumentCursor cursor(args);
+    while (!cursor.done()) {
+        std::string word = cursor.next();
+        if (word == "-o" || word == "--output") {
+            o.outputPath = cursor.valueFor(word);
+        } else if (word == "--width") {
+            o.width = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+        } else if (word == "--height") {
+            o.height = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+        } else if (word == "--samples") {
+            o.samples = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+            if (!isSupportedSampleCount(*o.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
+        } else if (word == "--background") {
+            std::string text = cursor.valueFor(word);
+            o.background = parseHexColor(text);
+            if (!o.background) throw InputError("", word, "expected #RRGGBB or #RRGGBBAA, got '" + text + "'");
+        } else if (word == "--precision") {
+            std::string text = cursor.valueFor(word);
+            if (text != "double" && text != "float") throw InputError("", word, "expected double or float, got '" + text + "'");
+            o.precision = text == "float" ? Precision::Float : Precision::Double;
+        } else if (word == "--scene") {
+            std::string text = cursor.valueFor(word);
+            if (text == "0") o.gltf.sceneIndex = 0;
+            else o.gltf.sceneIndex = ArgumentCursor::parsePositiveInt(word, text);
+        } else if (word == "--camera") {
+            o.gltf.camera = cursor.valueFor(word);
+        } else if (word == "-q" || word == "--quiet") {
+            o.quiet = true;
+        } else if (!word.empty() && word[0] == '-') {
+            throw InputError("", word, "unknown option (see 'rasterpipe render --help')");
+        } else if (o.scenePath.empty()) {
+            o.scenePath = word;
+        } else {
+            throw InputError("", word, "unexpected argument: only one scene can be rendered at a time");
+        }
+    }
+    if (o.scenePath.empty()) throw InputError("", "", "no scene given (see 'rasterpipe render --help')");
+    if (o.outputPath.empty()) throw InputError("", "", "no output given: use -o OUT.png");
+    for (const auto& size : {o.width, o.height}) {
+        if (size && *size > kMaxImageDimension) {
+            throw InputError("", size == o.width ? "--width" : "--height",
+                             "must be at most " + std::to_string(kMaxImageDimension));
+        }
+    }
+    return o;
+}
+
+bool hasExtension(const std::filesystem::path& path, std::initializer_list<const char*> extensions) {
+    std::string ext = path.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* e : extensions)
+        if (ext == e) return true;
+    return false;
+}
+
+}  // namespace
+
+int runRender(const Arguments& args) {
+    for (const std::string& a : args) {
+        if (a == "--help" || a == "-h") {
+            std::cout << kRenderUsage;
+            return kExitSuccess;
+        }
+    }
+    RenderCommandOptions o = parseRenderArguments(args);
+    std::filesystem::path scenePath = o.scenePath;
+    std::filesystem::path outputPath = o.outputPath;
+    if (!outputPath.parent_path().empty() && !std::filesystem::is_directory(outputPath.parent_path())) {
+        throw InputError(o.outputPath, "", "the output directory does not exist");
+    }
+    if (!hasExtension(outputPath, {".png"})) throw InputError(o.outputPath, "", "the output must be a .png file");
+
+    auto start = std::chrono::steady_clock::now();
+    Scene scene;
+    if (hasExtension(scenePath, {".gltf", ".glb"})) {
+        scene = loadGltfScene(scenePath, o.gltf);
+    } else if (hasExtension(scenePath, {".json"})) {
+        if (o.gltf.sceneIndex || o.gltf.camera) throw InputError(o.scenePath, "", "--scene and --camera are for glTF files");
+        scene = loadJsonScene(scenePath);
+    } else {
+        throw InputError(o.scenePath, "", "unknown scene type: expected .json, .gltf or .glb");
+    }
+    if (o.width && !o.height) {
+        o.height = std::max(1, static_cast<int>(std::lround(static_cast<double>(*o.width) * scene.height / scene.width)));
+    } else if (o.height && !o.width) {
+        o.width = std::max(1, static_cast<int>(std::lround(static_cast<double>(*o.height) * scene.width / scene.height)));
+    }
+    if (o.width) scene.width = std::min(*o.width, kMaxImageDimension);
+    if (o.height) scene.height = std::min(*o.height, kMaxImageDimension);
+    if (o.samples) scene.samples = *o.samples;
+    if (o.background) scene.background = srgbToLinear(*o.background);
+
+    RenderOptions renderOptions;
+    renderOptions.precision = o.precision;
+    RenderResult result = renderScene(scene, renderOptions);
+    bool withAlpha = scene.background.w < 1.0f;
+    writeSrgb8Image(outputPath, encodeToSrgb8(result.framebuffer.resolve(), withAlpha));
+    auto elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (!o.quiet) {
+        std::cout << "rasterpipe render: wrote " << o.outputPath << " (" << scene.width << "x" << scene.height << ", "
+                  << scene.samples << (scene.samples == 1 ? " sample" : " samples") << ", "
+                  << result.counts.trianglesSubmitted << " triangles, " << result.counts.trianglesClipped
+                  << " clipped, " << result.counts.trianglesCulled << " culled, " << static_cast<long>(elapsed)
+                  << " ms)\n";
+    }
+    return kExitSuccess;
+}
+
+}  // namespace rasterpipe::cli

@@ -1,3 +1,2 @@
-# rasterpipe_gltf: placeholder until its issue lands; the owner replaces this with a real library.
-add_library(rasterpipe_gltf INTERFACE)
-target_link_libraries(rasterpipe_gltf INTERFACE rasterpipe_math)
+add_library(rasterpipe_gltf STATIC gltf_scene.cpp)
+target_link_libraries(rasterpipe_gltf PUBLIC rasterpipe_pipeline rasterpipe_io PRIVATE rasterpipe_warnings)

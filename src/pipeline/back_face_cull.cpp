@@ -9,7 +9,7 @@ Facing classifyFacing(const ScreenTriangle& triangle) {
                                          snapToSubpixelGrid(triangle.vertices[1].position),
                                          snapToSubpixelGrid(triangle.vertices[2].position));
     if (area == 0) return Facing::Degenerate;
-    bool counterClockwiseInNdc = area > 0;  // clockwise on screen, see fixed_point.hpp
+    bool counterClockwiseInNdc = area < 0;  // see signedDoubleArea in fixed_point.hpp
     return counterClockwiseInNdc != triangle.mirrored ? Facing::Front : Facing::Back;
 }
 

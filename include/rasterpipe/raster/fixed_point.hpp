@@ -35,8 +35,10 @@ inline std::int64_t edgeFunction(FixedPoint2 a, FixedPoint2 b, FixedPoint2 p) {
     return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
 }
 
-// Twice the signed area of (v0, v1, v2) in screen space: > 0 clockwise on screen, which is
-// counter-clockwise in NDC and eye space (the viewport flips y).
+// Twice the signed area of (v0, v1, v2) in screen coordinates (y down): > 0 when the
+// vertices run clockwise as displayed. The y flip of the viewport changes the numbers, not
+// the picture: a triangle counter-clockwise in NDC (y up) is counter-clockwise as displayed
+// too, and has a negative area here.
 inline std::int64_t signedDoubleArea(FixedPoint2 v0, FixedPoint2 v1, FixedPoint2 v2) {
     return edgeFunction(v0, v1, v2);
 }

@@ -1,0 +1,28 @@
+// The JSON scene format (docs/scene-format.md, docs/scene.schema.json).
+//
+// Implements: image size and samples, background, handedness (a left-handed scene is
+// mirrored through z on load and renders as its right-handed twin), camera by look-at or
+// orientation with perspective or orthographic projection, lights, objects from built-in
+// primitives with T·R·S transforms or a matrix, orientations in every representation of
+// orientation/spec.hpp, flat colours and materials. Every error names the file and the key
+// path; JSON syntax errors name the line and column.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <rasterpipe/scene/scene.hpp>
+
+namespace rasterpipe {
+
+// Reads and parses `path`. Throws InputError (file missing or unreadable, invalid JSON,
+// unknown keys, wrong types, impossible values).
+Scene loadJsonScene(const std::filesystem::path& path);
+
+// Parses scene text; `fileName` is used in messages and to resolve relative paths.
+Scene parseJsonScene(const std::string& text, const std::string& fileName);
+
+// Reads a whole file; throws InputError naming it when it is missing or unreadable.
+std::string readTextFile(const std::filesystem::path& path);
+
+}  // namespace rasterpipe

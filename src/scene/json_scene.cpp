@@ -1,0 +1,258 @@
+#include <rasterpipe/scene/json_scene.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <rasterpipe/image/color.hpp>
+#include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/math/angles.hpp>
+#include <rasterpipe/math/transforms.hpp>
+#include <rasterpipe/orientation/spec.hpp>
+#include <rasterpipe/raster/fixed_point.hpp>
+#include <rasterpipe/raster/sample_pattern.hpp>
+#include <rasterpipe/scene/json_reader.hpp>
+#include <rasterpipe/scene/primitives.hpp>
+
+namespace rasterpipe {
+
+namespace {
+
+// Mirroring through the x–y plane turns a left-handed scene into its right-handed twin.
+const Mat4d kMirrorZ = scale(Vec3d{1, 1, -1});
+
+Mat3d readOrientation(const JsonReader& node) {
+    node.requireObject();
+    if (node.value().size() != 1) node.fail("expected exactly one representation, e.g. {\"euler-xyz\": [0, 90, 0]}");
+    std::string key = node.value().begin().key();
+    JsonReader values = node.child(key);
+    try {
+        return orientationMatrixFromValues(key, values.numbers());
+    } catch (const InputError& error) {
+        values.fail(error.problem());
+    }
+}
+
+Mat4d readTransform(const JsonReader& node) {
+    node.rejectUnknownKeys({"translate", "orientation", "scale", "matrix"});
+    if (node.has("matrix")) {
+        if (node.value().size() != 1) node.fail("\"matrix\" cannot be combined with translate, orientation or scale");
+        JsonReader m = node.child("matrix");
+        std::vector<double> v = m.numbers();
+        if (v.size() != 16) m.fail("expected 16 numbers (row-major 4×4)");
+        Mat4d r;
+        for (int i = 0; i < 16; ++i) r.m[i / 4][i % 4] = v[i];
+        if (!r.isAffine()) m.fail("the last row must be 0, 0, 0, 1");
+        if (r.upperLeft3x3().determinant() == 0) m.fail("the matrix is singular");
+        return r;
+    }
+    Mat4d t = Mat4d::identity(), rotation = Mat4d::identity(), s = Mat4d::identity();
+    if (node.has("translate")) t = translate(node.child("translate").vec3());
+    if (node.has("orientation")) rotation = Mat4d::fromMat3(readOrientation(node.child("orientation")));
+    if (node.has("scale")) {
+        JsonReader sc = node.child("scale");
+        Vec3d factors = sc.value().is_number() ? Vec3d{sc.number(), sc.number(), sc.number()} : sc.vec3();
+        if (factors.x == 0 || factors.y == 0 || factors.z == 0) sc.fail("scale factors must not be zero");
+        s = scale(factors);
+    }
+    return t * rotation * s;  // scale first, then rotate, then translate
+}
+
+Camera readCamera(const JsonReader& node, double aspect, bool leftHanded) {
+    node.rejectUnknownKeys({"position", "look_at", "up", "orientation", "projection", "fov_y", "near", "far", "ymag",
+                            "xmag", "aspect_ratio"});
+    Camera camera;
+    Vec3d position = node.has("position") ? node.child("position").vec3() : Vec3d{0, 0, 5};
+    if (node.has("look_at") && node.has("orientation")) node.fail("give either \"look_at\" or \"orientation\", not both");
+    Vec3d mirror = leftHanded ? Vec3d{1, 1, -1} : Vec3d{1, 1, 1};
+    auto m = [&](Vec3d v) { return Vec3d{v.x * mirror.x, v.y * mirror.y, v.z * mirror.z}; };
+    if (node.has("orientation")) {
+        Mat4d c = translate(position) * Mat4d::fromMat3(readOrientation(node.child("orientation")));
+        camera.cameraToWorld = leftHanded ? kMirrorZ * c * kMirrorZ : c;
+    } else {
+        Vec3d target = node.has("look_at") ? node.child("look_at").vec3() : Vec3d{0, 0, 0};
+        Vec3d up = node.has("up") ? node.child("up").vec3() : Vec3d{0, 1, 0};
+        if (length(target - position) == 0) node.child("look_at").fail("the camera cannot look at its own position");
+        if (length(cross(normalize(target - position), normalize(up))) < 1e-9) {
+            (node.has("up") ? node.child("up") : node).fail("\"up\" must not be parallel to the viewing direction");
+        }
+        camera.cameraToWorld = lookAtCameraToWorld(m(position), m(target), m(up));
+    }
+    std::string projection = node.has("projection") ? node.child("projection").string() : "perspective";
+    if (projection != "perspective" && projection != "orthographic") {
+        node.child("projection").fail("expected \"perspective\" or \"orthographic\", got \"" + projection + "\"");
+    }
+    camera.kind = projection == "perspective" ? ProjectionKind::Perspective : ProjectionKind::Orthographic;
+    if (node.has("fov_y")) camera.yfov = radians(node.child("fov_y").numberInRange(0, 180, false, false));
+    else camera.yfov = radians(50.0);
+    camera.znear = node.has("near") ? node.child("near").numberInRange(0, 1e300, camera.kind == ProjectionKind::Orthographic, true) : 0.1;
+    camera.zfar = 1000;
+    if (node.has("far")) {
+        JsonReader far = node.child("far");
+        if (far.value().is_string() && far.string() == "infinity") {
+            if (camera.kind == ProjectionKind::Orthographic) far.fail("an orthographic camera needs a finite far plane");
+            camera.zfar = std::numeric_limits<double>::infinity();
+        } else {
+            camera.zfar = far.number();
+            if (!(camera.zfar > camera.znear)) far.fail("far must be greater than near");
+        }
+    } else if (!(camera.zfar > camera.znear)) {
+        node.fail("far (default 1000) must be greater than near");
+    }
+    if (node.has("aspect_ratio")) camera.aspectRatio = node.child("aspect_ratio").numberInRange(0, 1e6, false, true);
+    camera.ymag = node.has("ymag") ? node.child("ymag").numberInRange(0, 1e300, false, true) : 1.0;
+    camera.xmag = node.has("xmag") ? node.child("xmag").numberInRange(0, 1e300, false, true)
+                                   : camera.ymag * camera.aspectRatio.value_or(aspect);
+    return camera;
+}
+
+Light readLight(const JsonReader& node, bool leftHanded) {
+    node.rejectUnknownKeys({"type", "direction", "position", "color", "intensity"});
+    Light light;
+    std::string type = node.child("type").string();
+    if (type == "directional") light.kind = Light::Kind::Directional;
+    else if (type == "point") light.kind = Light::Kind::Point;
+    else if (type == "ambient") light.kind = Light::Kind::Ambient;
+    else node.child("type").fail("expected \"directional\", \"point\" or \"ambient\", got \"" + type + "\"");
+    double zSign = leftHanded ? -1 : 1;
+    if (light.kind == Light::Kind::Directional) {
+        JsonReader d = node.child("direction");
+        Vec3d dir = d.vec3();
+        if (length(dir) == 0) d.fail("the direction must not be zero");
+        light.direction = normalize(Vec3d{dir.x, dir.y, dir.z * zSign});
+    }
+    if (light.kind == Light::Kind::Point) {
+        Vec3d p = node.child("position").vec3();
+        light.position = {p.x, p.y, p.z * zSign};
+    }
+    if (node.has("color")) light.color = srgbToLinear(node.child("color").colorSrgb()).xyz();
+    if (node.has("intensity")) light.intensity = static_cast<float>(node.child("intensity").numberInRange(0, 1e9, true, true));
+    return light;
+}
+
+std::shared_ptr<const ObjectSpaceMesh> readPrimitive(const JsonReader& object, const std::string& kind) {
+    if (kind == "cube") return std::make_shared<ObjectSpaceMesh>(makeCube());
+    if (kind == "sphere") {
+        int segments = object.has("segments") ? object.child("segments").integerInRange(3, 4096) : 48;
+        int rings = object.has("rings") ? object.child("rings").integerInRange(2, 4096) : 24;
+        return std::make_shared<ObjectSpaceMesh>(makeUvSphere(segments, rings));
+    }
+    if (kind == "plane") {
+        int subdivisions = object.has("subdivisions") ? object.child("subdivisions").integerInRange(1, 4096) : 1;
+        return std::make_shared<ObjectSpaceMesh>(makePlane(subdivisions));
+    }
+    if (kind == "triangle") {
+        std::array<Vec3d, 3> positions{Vec3d{-0.5, -0.5, 0}, Vec3d{0.5, -0.5, 0}, Vec3d{0, 0.5, 0}};
+        std::array<Vec4f, 3> colors{Vec4f{1, 1, 1, 1}, Vec4f{1, 1, 1, 1}, Vec4f{1, 1, 1, 1}};
+        if (object.has("vertices")) {
+            JsonReader v = object.child("vertices");
+            if (v.arraySize() != 3) v.fail("expected 3 vertices");
+            for (std::size_t i = 0; i < 3; ++i) positions[i] = v.element(i).vec3();
+        }
+        if (object.has("vertex_colors")) {
+            JsonReader c = object.child("vertex_colors");
+            if (c.arraySize() != 3) c.fail("expected 3 colours");
+            for (std::size_t i = 0; i < 3; ++i) colors[i] = srgbToLinear(c.element(i).colorSrgb());
+        }
+        if (length(cross(positions[1] - positions[0], positions[2] - positions[0])) == 0) {
+            object.child("vertices").fail("the three vertices are collinear");
+        }
+        return std::make_shared<ObjectSpaceMesh>(makeTriangle(positions, colors));
+    }
+    object.child("primitive").fail("expected \"cube\", \"sphere\", \"plane\" or \"triangle\", got \"" + kind + "\"");
+}
+
+MeshInstance readObject(const JsonReader& node, bool leftHanded) {
+    node.rejectUnknownKeys({"name", "primitive", "transform", "color", "shading", "double_sided", "segments", "rings",
+                            "subdivisions", "vertices", "vertex_colors"});
+    MeshInstance instance;
+    std::string kind = node.child("primitive").string();
+    instance.name = node.has("name") ? node.child("name").string() : kind;
+    instance.mesh = readPrimitive(node, kind);
+    for (const char* key : {"segments", "rings"})
+        if (node.has(key) && kind != "sphere") node.child(key).fail("only a sphere has this key");
+    if (node.has("subdivisions") && kind != "plane") node.child("subdivisions").fail("only a plane has this key");
+    for (const char* key : {"vertices", "vertex_colors"})
+        if (node.has(key) && kind != "triangle") node.child(key).fail("only a triangle has this key");
+    Mat4d model = node.has("transform") ? readTransform(node.child("transform")) : Mat4d::identity();
+    // Left-handed: world = S · M · object, whose negative determinant also reverses the
+    // winding (front faces clockwise in left-handed coordinates, as in Direct3D).
+    instance.modelToWorld = leftHanded ? kMirrorZ * model : model;
+    Material& material = instance.material;
+    material.name = instance.name;
+    if (node.has("color")) {
+        Vec4f c = srgbToLinear(node.child("color").colorSrgb());
+        material.baseColorFactor = c;
+        if (c.w < 1) material.alphaMode = AlphaMode::Blend;
+    }
+    if (node.has("shading")) {
+        std::string shading = node.child("shading").string();
+        if (shading != "lambert" && shading != "unlit") {
+            node.child("shading").fail("expected \"lambert\" or \"unlit\", got \"" + shading + "\"");
+        }
+        material.unlit = shading == "unlit";
+    }
+    if (node.has("double_sided")) material.doubleSided = node.child("double_sided").boolean();
+    return instance;
+}
+
+}  // namespace
+
+std::string readTextFile(const std::filesystem::path& path) {
+    std::error_code error;
+    if (!std::filesystem::exists(path, error)) throw InputError(path.string(), "", "no such file");
+    if (std::filesystem::is_directory(path, error)) throw InputError(path.string(), "", "is a directory, not a file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path.string(), "", "cannot open the file for reading");
+    std::ostringstream content;
+    content << in.rdbuf();
+    if (in.bad()) throw InputError(path.string(), "", "cannot read the file");
+    return content.str();
+}
+
+Scene loadJsonScene(const std::filesystem::path& path) { return parseJsonScene(readTextFile(path), path.string()); }
+
+Scene parseJsonScene(const std::string& text, const std::string& fileName) {
+    nlohmann::json document = JsonReader::parseDocument(text, fileName);
+    JsonReader root(document, fileName, "");
+    root.requireObject();
+    root.rejectUnknownKeys({"$schema", "format", "image", "background", "handedness", "camera", "lights", "objects"});
+    if (root.has("format") && root.child("format").string() != "rasterpipe-scene-1") {
+        root.child("format").fail("expected \"rasterpipe-scene-1\"");
+    }
+    Scene scene;
+    scene.sourcePath = fileName;
+    if (root.has("image")) {
+        JsonReader image = root.child("image");
+        image.rejectUnknownKeys({"width", "height", "samples"});
+        if (image.has("width")) scene.width = image.child("width").integerInRange(1, kMaxImageDimension);
+        if (image.has("height")) scene.height = image.child("height").integerInRange(1, kMaxImageDimension);
+        if (image.has("samples")) {
+            JsonReader samples = image.child("samples");
+            scene.samples = samples.integerInRange(1, kMaxSamplesPerPixel);
+            if (!isSupportedSampleCount(scene.samples)) samples.fail("must be 1, 2, 4, 8 or 16");
+        }
+    }
+    if (root.has("background")) scene.background = srgbToLinear(root.child("background").colorSrgb());
+    bool leftHanded = false;
+    if (root.has("handedness")) {
+        std::string h = root.child("handedness").string();
+        if (h != "left" && h != "right") root.child("handedness").fail("expected \"left\" or \"right\", got \"" + h + "\"");
+        leftHanded = h == "left";
+    }
+    double aspect = static_cast<double>(scene.width) / scene.height;
+    scene.camera = root.has("camera") ? readCamera(root.child("camera"), aspect, leftHanded)
+                                      : readCamera(JsonReader(nlohmann::json::object(), fileName, "camera"), aspect, false);
+    if (root.has("lights")) {
+        JsonReader lights = root.child("lights");
+        for (std::size_t i = 0; i < lights.arraySize(); ++i) scene.lights.push_back(readLight(lights.element(i), leftHanded));
+    }
+    if (root.has("objects")) {
+        JsonReader objects = root.child("objects");
+        for (std::size_t i = 0; i < objects.arraySize(); ++i) scene.instances.push_back(readObject(objects.element(i), leftHanded));
+    }
+    return scene;
+}
+
+}  // namespace rasterpipe
