@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 
 #include <OpenImageIO/imagebufalgo.h>
@@ -28,20 +29,25 @@ OIIO::ImageBuf makeDifferencePicture(const OIIO::ImageBuf& actual, const OIIO::I
     actual.get_pixels(actual.roi(), OIIO::TypeDesc::FLOAT, a.data());
     expected.get_pixels(expected.roi(), OIIO::TypeDesc::FLOAT, e.data());
 
-    // Largest channel difference per pixel, and over the image.
+    // Largest channel difference per pixel, and over the image (the first worst pixel in
+    // scanline order, as ImageBufAlgo::compare reports it).
     std::vector<float> difference(pixels, 0.0f);
     float maxError = 0.0f;
+    std::size_t worst = 0;
     for (std::size_t i = 0; i < pixels; ++i) {
         float d = 0.0f;
         for (int c = 0; c < channels; ++c) d = std::max(d, std::fabs(a[i * channels + c] - e[i * channels + c]));
         difference[i] = d;
-        maxError = std::max(maxError, d);
+        if (d > maxError) {
+            maxError = d;
+            worst = i;
+        }
     }
 
     OIIO::ImageBuf scaled(OIIO::ImageSpec(width, height, 1, OIIO::TypeDesc::FLOAT));
     std::vector<float> t(pixels, 0.0f);
     if (maxError > 0.0f) {
-        for (std::size_t i = 0; i < pixels; ++i) t[i] = difference[i] / maxError;
+        for (std::size_t i = 0; i < pixels; ++i) t[i] = kHeatLow + (kHeatHigh - kHeatLow) * (difference[i] / maxError);
     }
     scaled.set_pixels(scaled.roi(), OIIO::TypeDesc::FLOAT, t.data());
     OIIO::ImageBuf heat = OIIO::ImageBufAlgo::color_map(scaled, 0, "turbo");
@@ -57,6 +63,20 @@ OIIO::ImageBuf makeDifferencePicture(const OIIO::ImageBuf& actual, const OIIO::I
         float opacity = 0.0f;
         if (difference[i] > 0.0f) opacity = difference[i] > thresholds.fail ? 1.0f : kBelowThresholdOpacity;
         for (int k = 0; k < 3; ++k) p[k] = grey * (1.0f - opacity) + heatRGB[i * 3 + k] * opacity;
+    }
+    if (maxError > 0.0f) {
+        // The frame around the worst pixel: the outline of a square, clipped to the picture.
+        const int radius = std::max(kMarkerMinimumRadius, std::min(width, height) / kMarkerRadiusDivisor);
+        const int cx = static_cast<int>(worst % static_cast<std::size_t>(width));
+        const int cy = static_cast<int>(worst / static_cast<std::size_t>(width));
+        for (int y = cy - radius; y <= cy + radius; ++y) {
+            for (int x = cx - radius; x <= cx + radius; ++x) {
+                bool onFrame = std::abs(x - cx) == radius || std::abs(y - cy) == radius;
+                if (!onFrame || x < 0 || y < 0 || x >= width || y >= height) continue;
+                float* p = &out[(static_cast<std::size_t>(y) * width + x) * 3];
+                p[0] = p[1] = p[2] = 1.0f;
+            }
+        }
     }
     OIIO::ImageBuf result(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT));
     result.set_pixels(result.roi(), OIIO::TypeDesc::FLOAT, out.data());

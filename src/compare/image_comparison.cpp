@@ -74,7 +74,8 @@ ImageComparison compareImages(const OIIO::ImageBuf& actual, const OIIO::ImageBuf
     // (1e-6 is far below an 8-bit step of 1/255) and infinity stays infinity.
     OIIO::ImageBufAlgo::CompareResults results = OIIO::ImageBufAlgo::compare(
         actual, expected, static_cast<float>(thresholds.fail), static_cast<float>(thresholds.warn));
-    if (results.error) throw InputError("", "", "the comparison failed: " + OIIO::geterror());
+    // (results.error is not an error report: OpenImageIO 2.4 sets it whenever any pixel is
+    // over failthresh. Sizes and channels were checked by requireComparable.)
 
     ImageComparison comparison;
     comparison.width = spec.width;
