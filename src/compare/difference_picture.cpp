@@ -18,6 +18,13 @@ constexpr float kLumaRed = 0.2126f;
 constexpr float kLumaGreen = 0.7152f;
 constexpr float kLumaBlue = 0.0722f;
 
+// OpenImageIO's colour maps are linear-light values; the picture holds display (sRGB-encoded)
+// values, so the map is encoded with the sRGB transfer function (IEC 61966-2-1 §5.2).
+float encodeSRGB(float linear) {
+    linear = std::clamp(linear, 0.0f, 1.0f);
+    return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+}
+
 }  // namespace
 
 OIIO::ImageBuf makeDifferencePicture(const OIIO::ImageBuf& actual, const OIIO::ImageBuf& expected,
@@ -62,7 +69,7 @@ OIIO::ImageBuf makeDifferencePicture(const OIIO::ImageBuf& actual, const OIIO::I
         float grey = kDimming * std::clamp(kLumaRed * p[0] + kLumaGreen * p[1] + kLumaBlue * p[2], 0.0f, 1.0f);
         float opacity = 0.0f;
         if (difference[i] > 0.0f) opacity = difference[i] > thresholds.fail ? 1.0f : kBelowThresholdOpacity;
-        for (int k = 0; k < 3; ++k) p[k] = grey * (1.0f - opacity) + heatRGB[i * 3 + k] * opacity;
+        for (int k = 0; k < 3; ++k) p[k] = grey * (1.0f - opacity) + encodeSRGB(heatRGB[i * 3 + k]) * opacity;
     }
     if (maxError > 0.0f) {
         // The frame around the worst pixel: the outline of a square, clipped to the picture.

@@ -2,7 +2,8 @@
 // Every pixel starts as the expected image's luminance dimmed to kDimming (a grey context of
 // the scene); a pixel whose largest channel difference e is non-zero is painted with
 // OpenImageIO's "turbo" colour map, from its blue (kHeatLow) for the smallest differences to
-// its bright red (kHeatHigh) for the worst, linearly in e / maxError; fully opaque where e is
+// its red (kHeatHigh) for the worst, linearly in e / maxError (the map's linear values
+// sRGB-encoded, since the picture holds display values); fully opaque where e is
 // over the fail threshold, blended half over the grey where it is not. A white square frames
 // the worst pixel, so that a single changed pixel is found at a glance in a large picture.
 // Identical images give a plain grey picture.
