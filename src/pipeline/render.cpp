@@ -9,6 +9,7 @@
 #include <rasterpipe/pipeline/eye_to_clip.hpp>
 #include <rasterpipe/pipeline/ndc_to_screen.hpp>
 #include <rasterpipe/pipeline/perspective_divide.hpp>
+#include <rasterpipe/pipeline/pipeline_observer.hpp>
 #include <rasterpipe/pipeline/primitive_assembly.hpp>
 #include <rasterpipe/pipeline/world_to_eye.hpp>
 
@@ -42,21 +43,25 @@ std::vector<EyeSpaceLight> lightsInEyeSpace(const std::vector<Light>& lights, co
 
 // Stages 1–3 for one instance.
 ClipSpaceMesh vertexStages(const MeshInstance& instance, const Mat4d& worldToEye, const Mat4d& eyeToClip,
-                           Precision precision) {
+                           Precision precision, PipelineObserver* observer) {
     WorldSpaceMesh world = transformObjectToWorld(*instance.mesh, instance.modelToWorld, precision);
     EyeSpaceMesh eye = transformWorldToEye(world, worldToEye);
-    return projectEyeToClip(eye, eyeToClip);
+    ClipSpaceMesh clip = projectEyeToClip(eye, eyeToClip);
+    if (observer) observer->onVertexStages(world, eye, clip);
+    return clip;
 }
 
 // Stages 4–6 and culling for the triangles of one instance.
 void triangleStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Viewport& viewport,
-                    bool doubleSided, std::vector<ScreenTriangle>& out, PipelineCounts& counts) {
+                    bool doubleSided, std::vector<ScreenTriangle>& out, PipelineCounts& counts,
+                    PipelineObserver* observer) {
     std::array<ScreenTriangle, kMaxPolygonTriangles> pieces;
     std::size_t triangleCount = mesh.indices.size() / 3;
     for (std::size_t i = 0; i < triangleCount; ++i) {
         ++counts.trianglesSubmitted;
         ClipSpaceTriangle triangle = assembleClipSpaceTriangle(clip, mesh.indices, i);
         ClippedPolygon clipped = clipToFrustum(triangle);
+        if (observer) observer->onTriangleClipped(static_cast<std::uint32_t>(i), triangle, clipped);
         if (clipped.triviallyRejected) ++counts.trianglesTriviallyRejected;
         if (clipped.triviallyAccepted) ++counts.trianglesTriviallyAccepted;
         if (clipped.planesCut) ++counts.trianglesClipped;
@@ -64,7 +69,9 @@ void triangleStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, cons
             if (!clipped.triviallyRejected) ++counts.trianglesClippedAway;
             continue;
         }
-        ScreenPolygon screen = mapNdcToScreen(divideByW(clipped), viewport);
+        NdcPolygon ndc = divideByW(clipped);
+        ScreenPolygon screen = mapNdcToScreen(ndc, viewport);
+        if (observer) observer->onTriangleProjected(static_cast<std::uint32_t>(i), ndc, screen);
         int n = triangulatePolygon(screen, pieces);
         Vec3f faceNormal = eyeSpaceFaceNormal(triangle, clip.mirrored);
         for (int k = 0; k < n; ++k) {
@@ -74,7 +81,9 @@ void triangleStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, cons
             t.primitiveIndex = static_cast<std::uint32_t>(i);
             Facing facing = classifyFacing(t);
             t.frontFacing = facing == Facing::Front;
-            if (cullBackFace(t, doubleSided)) {
+            bool culled = cullBackFace(t, doubleSided);
+            if (observer) observer->onScreenTriangle(k, t, facing, culled);
+            if (culled) {
                 ++counts.trianglesCulled;
                 continue;
             }
@@ -84,10 +93,11 @@ void triangleStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, cons
 }
 
 void lineStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Viewport& viewport,
-                std::vector<ScreenLine>& out) {
+                std::vector<ScreenLine>& out, PipelineObserver* observer) {
     for (std::size_t i = 0; i + 1 < mesh.indices.size(); i += 2) {
         ClipSpaceLine line{{clip.vertices.at(mesh.indices[i]), clip.vertices.at(mesh.indices[i + 1])}};
         ClippedLine clipped = clipLineToFrustum(line);
+        if (observer) observer->onLineClipped(static_cast<std::uint32_t>(i / 2), line, clipped);
         if (!clipped.visible) continue;
         ScreenLine s;
         for (int k = 0; k < 2; ++k) {
@@ -100,10 +110,12 @@ void lineStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Vi
 }
 
 void pointStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Viewport& viewport,
-                 std::vector<ScreenVertex>& out) {
-    for (std::uint32_t index : mesh.indices) {
-        const ClipSpaceVertex& v = clip.vertices.at(index);
-        if (!isPointInsideFrustum(v)) continue;
+                 std::vector<ScreenVertex>& out, PipelineObserver* observer) {
+    for (std::size_t i = 0; i < mesh.indices.size(); ++i) {
+        const ClipSpaceVertex& v = clip.vertices.at(mesh.indices[i]);
+        bool inside = isPointInsideFrustum(v);
+        if (observer) observer->onPointTested(static_cast<std::uint32_t>(i), v, inside);
+        if (!inside) continue;
         NdcVertex ndc{v.position.xyz() / v.position.w, 1.0 / v.position.w, v.varyings};
         out.push_back(mapNdcVertexToScreen(ndc, viewport));
     }
@@ -166,6 +178,8 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
     std::stable_sort(blended.begin(), blended.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& entry : blended) order.push_back(entry.second);
 
+    PipelineObserver* observer = options.observer;
+    if (observer) observer->onFrameBegin(scene, worldToEye, eyeToClip, viewport);
     std::vector<ScreenTriangle> triangles;
     std::vector<ScreenLine> lines;
     std::vector<ScreenVertex> points;
@@ -179,27 +193,30 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
             state.blend = BlendMode::AlphaOver;
             state.depthWrite = false;
         }
-        ClipSpaceMesh clip = vertexStages(*instance, worldToEye, eyeToClip, options.precision);
+        if (observer) observer->onInstanceBegin(static_cast<std::size_t>(instance - scene.instances.data()), *instance);
+        ClipSpaceMesh clip = vertexStages(*instance, worldToEye, eyeToClip, options.precision, observer);
         const ObjectSpaceMesh& mesh = *instance->mesh;
         switch (mesh.topology) {
             case Topology::Triangles:
                 triangles.clear();
-                triangleStages(mesh, clip, viewport, material.doubleSided, triangles, result.counts);
+                triangleStages(mesh, clip, viewport, material.doubleSided, triangles, result.counts, observer);
                 result.counts.screenTrianglesDrawn += triangles.size();
                 result.counts.raster += backend->drawTriangles(triangles, state, result.framebuffer);
                 break;
             case Topology::Lines:
                 lines.clear();
-                lineStages(mesh, clip, viewport, lines);
+                lineStages(mesh, clip, viewport, lines, observer);
                 result.counts.raster += backend->drawLines(lines, state, result.framebuffer);
                 break;
             case Topology::Points:
                 points.clear();
-                pointStages(mesh, clip, viewport, points);
+                pointStages(mesh, clip, viewport, points, observer);
                 result.counts.raster += backend->drawPoints(points, state, result.framebuffer);
                 break;
         }
+        if (observer) observer->onInstanceEnd(static_cast<std::size_t>(instance - scene.instances.data()));
     }
+    if (observer) observer->onFrameEnd(result.framebuffer);
     return result;
 }
 

@@ -19,9 +19,12 @@
 
 namespace rasterpipe {
 
+class PipelineObserver;  // pipeline_observer.hpp
+
 struct RenderOptions {
     Precision precision = Precision::Double;
     RasterBackend* backend = nullptr;  // the reference back end when null
+    PipelineObserver* observer = nullptr;  // told what every stage produced (the debugger); none when null
 };
 
 struct PipelineCounts {
