@@ -26,7 +26,8 @@ td.number { text-align: right; font-variant-numeric: tabular-nums; }
 .status-fail, .status-missing, .status-no-reference, .status-trouble { color: #b00020; font-weight: bold; }
 .status-warn { color: #a06000; } .status-pass { color: #1b6e20; }
 figure { display: inline-block; margin: 0 0.4em 0 0; } figcaption { font-size: 0.8em; color: #555; }
-img { max-width: 30vw; min-width: 96px; image-rendering: pixelated; border: 1px solid #999; }
+td.pictures { white-space: nowrap; }
+img { min-width: 160px; max-width: 26vw; height: auto; image-rendering: pixelated; border: 1px solid #999; }
 code { background: #eee; padding: 0 0.2em; }
 )";
 
@@ -135,7 +136,7 @@ std::string row(const FolderComparison& folders, const FolderEntry& entry, bool 
     } else {
         html += "<td colspan=\"5\">" + escapeHtml(entry.message) + "</td>";
     }
-    if (withPictures) html += "<td>" + picturesFor(folders, entry) + "</td>";
+    if (withPictures) html += "<td class=\"pictures\">" + picturesFor(folders, entry) + "</td>";
     return html + "</tr>\n";
 }
 
