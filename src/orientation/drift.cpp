@@ -34,6 +34,19 @@ std::array<Vec3<Exact>, 8> cubeCorners() {
     return corners;
 }
 
+// The angle as an unevaluated sum high + low (double-word arithmetic): each addition is
+// exact to O(ulp²) by Knuth's TwoSum, whatever the magnitudes (Kahan's summation is not
+// when the addend, here −2π at a wrap, is larger than the sum).
+template <typename T>
+void addCompensated(T& high, T& low, T value) {
+    T sum = high + value;
+    T virtualValue = sum - high;
+    T error = (high - (sum - virtualValue)) + (value - virtualValue);  // TwoSum: high + value − sum, exactly
+    error += low;
+    high = sum + error;                 // FastTwoSum renormalization (|sum| ≥ |error|)
+    low = error - (high - sum);
+}
+
 // The RM of `angle` about `unitAxis`, by the notes' axis-angle formula.
 template <typename T>
 Mat3<T> rotationAbout(Vec3<T> unitAxis, T angle) {
@@ -54,7 +67,10 @@ DriftReport measureDrift(const DriftSetup& setup) {
     for (int i = 0; i < 8; ++i) points[i] = Vec3<T>(corners[i]);
     Mat3<T> frame = Mat3<T>::identity();  // TransformData: the carried unit axes (TUCS)
     Mat3<T> rotation = Mat3<T>::identity();  // UpdateMatrix / UpdateAngle: the RM
-    T angle = 0;                             // UpdateAngle
+    T angle = 0, angleCompensation = 0;      // UpdateAngle
+    // 2π as high + low parts: subtracting both keeps the wrap exact to T's rounding.
+    const T twoPiHigh = T(2) * kPi;
+    const T twoPiLow = static_cast<T>(2.0L * std::numbers::pi_v<Exact> - static_cast<Exact>(twoPiHigh));
 
     for (int step = 0; step < setup.steps; ++step) {
         switch (setup.strategy) {
@@ -73,9 +89,20 @@ DriftReport measureDrift(const DriftSetup& setup) {
                 if (setup.orthonormalize) rotation = orthonormalizeByCrossProducts(rotation);
                 break;
             case UpdateStrategy::UpdateAngle:
-                angle += delta;
-                if (angle > kPi) angle -= T(2) * kPi;
-                if (angle <= -kPi) angle += T(2) * kPi;
+                if (setup.compensatedAngle) {
+                    addCompensated(angle, angleCompensation, delta);
+                    if (angle > kPi) {
+                        addCompensated(angle, angleCompensation, -twoPiHigh);
+                        addCompensated(angle, angleCompensation, -twoPiLow);
+                    } else if (angle <= -kPi) {
+                        addCompensated(angle, angleCompensation, twoPiHigh);
+                        addCompensated(angle, angleCompensation, twoPiLow);
+                    }
+                } else {
+                    angle += delta;
+                    if (angle > kPi) angle -= T(2) * kPi;
+                    if (angle <= -kPi) angle += T(2) * kPi;
+                }
                 rotation = rotationAbout(axis, angle);
                 if (setup.orthonormalize) rotation = orthonormalizeByCrossProducts(rotation);
                 break;

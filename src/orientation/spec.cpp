@@ -168,7 +168,7 @@ Orientation orientationFromValues(const Representation& representation, const st
         case Kind::AxisAngle: {
             requireCount(representation, values, 4);
             Vec3d axis{values[1], values[2], values[3]};
-            double axisLength = length(axis);
+            double axisLength = vectorLength(axis);
             if (!(axisLength > 0.0)) fail("axis-angle: the axis is zero");
             if (!std::isfinite(axisLength)) fail("axis-angle: the axis is too long");
             axis = axis / axisLength;
@@ -180,7 +180,7 @@ Orientation orientationFromValues(const Representation& representation, const st
         case Kind::ExpMap: {
             requireCount(representation, values, 3);
             Vec3d r{values[0], values[1], values[2]};
-            if (!std::isfinite(length(r))) fail("expmap: the vector is too long");
+            if (!std::isfinite(vectorLength(r))) fail("expmap: the vector is too long");
             result.quaternion = expmapToQuaternion(r);
             result.matrix = quaternionToMatrix(result.quaternion);
             break;

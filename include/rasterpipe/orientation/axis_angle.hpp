@@ -54,9 +54,9 @@ Quaternion<T> axisAngleToQuaternion(const AxisAngle<T>& aa) {
 template <typename T>
 AxisAngle<T> quaternionToAxisAngle(const Quaternion<T>& q) {
     Quaternion<T> c = canonicalQuaternion(q);
-    T vectorLength = length(c.v);
-    if (!(vectorLength > T(0))) return {T(0), {T(1), T(0), T(0)}};
-    return {T(2) * std::atan2(vectorLength, c.s), c.v / vectorLength};
+    T normOfV = vectorLength(c.v);
+    if (!(normOfV > T(0))) return {T(0), {T(1), T(0), T(0)}};
+    return {T(2) * std::atan2(normOfV, c.s), c.v / normOfV};
 }
 
 }  // namespace rasterpipe

@@ -15,7 +15,15 @@
 //    original object data. Orthonormalized variant: the RM is orthonormalized every step.
 //  * UpdateAngle: the angle is advanced by delta (kept in (−π, π]) and the RM rebuilt from
 //    it every step; orthonormalization is applied to the rebuilt RM in that variant (it has
-//    nothing to repair).
+//    nothing to repair). The angle is one number, so it can be kept exact: by default it is
+//    advanced by compensated summation (double-word TwoSum), and the wrap subtracts 2π as a two-part
+//    constant. With compensatedAngle = false it is a plain `angle += delta`, which in float
+//    drifts in phase (each addition rounds by up to half an ulp of π, in a repeating pattern,
+//    so the errors add up linearly).
+// Every incremental strategy (the first two) also drifts in phase even when orthonormalized:
+// the delta RM as rounded to T is a rotation by an angle that differs from delta in the last
+// bits, and N steps multiply that difference by N. Orthonormalization repairs the shape
+// (orthonormality), not the accumulated angle; only UpdateAngle keeps both bounded.
 // Errors: orthonormalityError of the final RM (for TransformData: of the carried unit axes),
 // and the largest distance of a final cube corner from its exact position, relative to the
 // corner's distance from the origin. The exact reference is computed in long double from the
@@ -41,6 +49,7 @@ struct DriftSetup {
     double deltaAngleDegrees = 1.0;
     Vec3d axis{1.0, 2.0, 3.0};  // normalized by measureDrift; not a coordinate axis, so that
                                 // every matrix entry carries rounding
+    bool compensatedAngle = true;  // UpdateAngle only (see above)
 };
 
 struct DriftReport {

@@ -43,7 +43,7 @@ T atanOverX(T x) {
 // exp of the rotation vector r = θ A: the unit quaternion [cos(θ/2), sin(θ/2) A].
 template <typename T>
 Quaternion<T> expmapToQuaternion(Vec3<T> rotationVector) {
-    T theta = length(rotationVector);
+    T theta = vectorLength(rotationVector);
     T half = theta / T(2);
     // sin(θ/2) A = (sin(θ/2)/θ) r = ½ sinc(θ/2) r.
     return unit(Quaternion<T>{std::cos(half), rotationVector * (orientation_detail::sinc(half) / T(2))});
@@ -55,14 +55,14 @@ Quaternion<T> expmapToQuaternion(Vec3<T> rotationVector) {
 template <typename T>
 Vec3<T> quaternionToExpmap(const Quaternion<T>& q) {
     Quaternion<T> c = canonicalQuaternion(q);
-    T vectorLength = length(c.v);
-    if (!(vectorLength > T(0))) return {T(0), T(0), T(0)};
+    T normOfV = vectorLength(c.v);
+    if (!(normOfV > T(0))) return {T(0), T(0), T(0)};
     T factor;  // θ / ‖v‖
-    if (vectorLength < T(orientation_detail::kSeriesThreshold) * c.s) {
+    if (normOfV < T(orientation_detail::kSeriesThreshold) * c.s) {
         // θ/‖v‖ = (2/s) atan(x)/x with x = ‖v‖/s small: atan(x)/x = 1 − x²/3 + x⁴/5.
-        factor = T(2) / c.s * orientation_detail::atanOverX(vectorLength / c.s);
+        factor = T(2) / c.s * orientation_detail::atanOverX(normOfV / c.s);
     } else {
-        factor = T(2) * std::atan2(vectorLength, c.s) / vectorLength;
+        factor = T(2) * std::atan2(normOfV, c.s) / normOfV;
     }
     return c.v * factor;
 }
@@ -71,7 +71,7 @@ Vec3<T> quaternionToExpmap(const Quaternion<T>& q) {
 // angle: quaternionExp([0, r/2]) = expmapToQuaternion(r)).
 template <typename T>
 Quaternion<T> quaternionExp(const Quaternion<T>& pure) {
-    T angle = length(pure.v);
+    T angle = vectorLength(pure.v);
     return {std::cos(angle), pure.v * orientation_detail::sinc(angle)};
 }
 
@@ -81,14 +81,14 @@ Quaternion<T> quaternionExp(const Quaternion<T>& pure) {
 template <typename T>
 Quaternion<T> quaternionLog(const Quaternion<T>& q) {
     Quaternion<T> u = unit(q);
-    T vectorLength = length(u.v);
-    if (!(vectorLength > T(0))) {
+    T normOfV = vectorLength(u.v);
+    if (!(normOfV > T(0))) {
         return {T(0), {u.s < T(0) ? std::numbers::pi_v<T> : T(0), T(0), T(0)}};
     }
-    T phi = std::atan2(vectorLength, u.s);
-    T factor = u.s > T(0) && vectorLength < T(orientation_detail::kSeriesThreshold) * u.s
-                   ? T(1) / u.s * orientation_detail::atanOverX(vectorLength / u.s)
-                   : phi / vectorLength;
+    T phi = std::atan2(normOfV, u.s);
+    T factor = u.s > T(0) && normOfV < T(orientation_detail::kSeriesThreshold) * u.s
+                   ? T(1) / u.s * orientation_detail::atanOverX(normOfV / u.s)
+                   : phi / normOfV;
     return {T(0), u.v * factor};
 }
 

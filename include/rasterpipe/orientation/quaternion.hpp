@@ -78,6 +78,11 @@ T length(const Quaternion<T>& q) {
     return big * std::sqrt(dot(scaled, scaled));
 }
 
+// ‖v‖ without underflow or overflow (std::hypot): the generic length() of vec.hpp squares
+// first, so a 1e-200 rotation vector would have length 0.
+template <typename T>
+T vectorLength(Vec3<T> v) { return std::hypot(v.x, v.y, v.z); }
+
 template <typename T>
 constexpr Quaternion<T> conjugate(const Quaternion<T>& q) { return {q.s, -q.v}; }
 
