@@ -1,6 +1,7 @@
 #include <rasterpipe/scene/json_reader.hpp>
 
 #include <cmath>
+#include <cstdio>
 
 #include <rasterpipe/image/color.hpp>
 #include <rasterpipe/io/input_error.hpp>
@@ -90,11 +91,14 @@ double JsonReader::numberInRange(double lo, double hi, bool loInclusive, bool hi
     bool ok = (loInclusive ? v >= lo : v > lo) && (hiInclusive ? v <= hi : v < hi);
     if (!ok) {
         auto bound = [](double b) {
-            std::string s = std::to_string(b);
-            s.erase(s.find_last_not_of('0') + 1);
-            if (!s.empty() && s.back() == '.') s.pop_back();
-            return s;
+            char text[32];
+            std::snprintf(text, sizeof text, "%g", b);
+            return std::string(text);
         };
+        // An upper bound of 1e300 or more stands for "no upper bound" in messages.
+        if (hi >= 1e300) {
+            fail("must be " + std::string(loInclusive ? ">= " : "> ") + bound(lo) + ", got " + describe(value_));
+        }
         fail("must be in " + std::string(loInclusive ? "[" : "(") + bound(lo) + ", " + bound(hi) +
              (hiInclusive ? "]" : ")") + ", got " + describe(value_));
     }

@@ -1,1 +1,4 @@
-# Tests for this area are added by the issue that owns it.
+# Command-line contract tests (label "cli").
+add_test(NAME cli.render_bad_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_bad_input.sh $<TARGET_FILE:rasterpipe>)
+set_tests_properties(cli.render_bad_input PROPERTIES LABELS cli)
