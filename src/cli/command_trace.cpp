@@ -1,14 +1,157 @@
-// `rasterpipe trace`: not implemented yet (see the issue that owns it).
+// `rasterpipe trace SCENE --pixel X,Y | --triangle MESH:PRIMITIVE:INDEX [--json]`: follow
+// one pixel or one triangle through every pipeline stage of a real render
+// (debug/pipeline_tracer.hpp; docs/debugging.md explains the report).
+#include <filesystem>
 #include <iostream>
+#include <optional>
+#include <string>
 
+#include <rasterpipe/debug/pipeline_tracer.hpp>
+#include <rasterpipe/debug/trace_format.hpp>
+#include <rasterpipe/debug/trace_target.hpp>
+#include <rasterpipe/io/atomic_output.hpp>
+#include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/pipeline/render.hpp>
+#include <rasterpipe/raster/fixed_point.hpp>
+#include <rasterpipe/raster/sample_pattern.hpp>
+
+#include "arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
 namespace rasterpipe::cli {
 
-int runTrace(const Arguments&) {
-    std::cerr << "rasterpipe trace: not implemented yet\n";
-    return kExitBadInput;
+namespace {
+
+constexpr const char* kTraceUsage = R"(usage: rasterpipe trace SCENE --pixel X,Y [options]
+       rasterpipe trace SCENE --triangle MESH:PRIMITIVE:INDEX [options]
+
+Renders SCENE exactly as `rasterpipe render` does and reports what every stage did:
+  --pixel X,Y     every triangle that reached pixel (X, Y) (0,0 is the top-left pixel):
+                  object -> world -> eye -> clip coordinates with outcodes, the clipped
+                  polygon (planes that cut it, new vertices and their weights), NDC, screen,
+                  edge functions and barycentrics at the pixel, depth against the stored
+                  depth, shader input and output, and the final pixel value
+  --triangle MESH:PRIMITIVE:INDEX
+                  one triangle through every stage, the pixels it covered and how many
+                  survived the depth test. MESH is an instance name or index (the order of
+                  "objects" in a JSON scene); PRIMITIVE the glTF primitive of that mesh (0 for
+                  a JSON object); INDEX the triangle in it
+
+options:
+  --json                   print JSON instead of the report (numbers with 9 significant digits)
+  -o, --output FILE        write the report to FILE (atomically) instead of standard output
+  --width W, --height H    image size, as for render
+  --samples N              samples per pixel, as for render
+  --scene N, --camera N|NAME   glTF: as for render
+
+exit codes: 0 traced, 2 bad input (a pixel outside the image, no such triangle), 3 internal error
+)";
+
+struct TraceOptions {
+    std::string scenePath;
+    std::optional<std::string> pixel, triangle;
+    std::optional<std::string> output;
+    std::optional<int> width, height, samples;
+    GltfLoadOptions gltf;
+    bool json = false;
+};
+
+TraceOptions parseTraceArguments(const Arguments& args) {
+    TraceOptions o;
+    ArgumentCursor cursor(args);
+    while (!cursor.done()) {
+        std::string word = cursor.next();
+        if (word == "--pixel") o.pixel = cursor.valueFor(word);
+        else if (word == "--triangle") o.triangle = cursor.valueFor(word);
+        else if (word == "--json") o.json = true;
+        else if (word == "-o" || word == "--output") o.output = cursor.valueFor(word);
+        else if (word == "--width") o.width = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+        else if (word == "--height") o.height = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+        else if (word == "--samples") {
+            o.samples = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+            if (!isSupportedSampleCount(*o.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
+        } else if (word == "--scene") {
+            std::string text = cursor.valueFor(word);
+            o.gltf.sceneIndex = text == "0" ? 0 : ArgumentCursor::parsePositiveInt(word, text);
+        } else if (word == "--camera") {
+            o.gltf.camera = cursor.valueFor(word);
+        } else if (!word.empty() && word[0] == '-') {
+            throw InputError("", word, "unknown option (see 'rasterpipe trace --help')");
+        } else if (o.scenePath.empty()) {
+            o.scenePath = word;
+        } else {
+            throw InputError("", word, "unexpected argument: only one scene can be traced at a time");
+        }
+    }
+    if (o.scenePath.empty()) throw InputError("", "", "no scene given (see 'rasterpipe trace --help')");
+    if (o.pixel.has_value() == o.triangle.has_value()) {
+        throw InputError("", "", "give exactly one of --pixel X,Y and --triangle MESH:PRIMITIVE:INDEX");
+    }
+    for (const auto& size : {o.width, o.height}) {
+        if (size && *size > kMaxImageDimension) {
+            throw InputError("", size == o.width ? "--width" : "--height", "must be at most " + std::to_string(kMaxImageDimension));
+        }
+    }
+    return o;
+}
+
+}  // namespace
+
+int runTrace(const Arguments& args) {
+    for (const std::string& a : args) {
+        if (a == "--help" || a == "-h") {
+            std::cout << kTraceUsage;
+            return kExitSuccess;
+        }
+    }
+    TraceOptions o = parseTraceArguments(args);
+    if (o.output) {
+        std::filesystem::path out = *o.output;
+        if (!out.parent_path().empty() && !std::filesystem::is_directory(out.parent_path())) {
+            throw InputError(*o.output, "", "the output directory does not exist");
+        }
+    }
+    Scene scene = debug::loadSceneFile(o.scenePath, o.gltf);
+    // The same size rules as `rasterpipe render`, so a trace describes the same image.
+    if (o.width && !o.height) {
+        o.height = std::max(1, static_cast<int>(std::lround(static_cast<double>(*o.width) * scene.height / scene.width)));
+    } else if (o.height && !o.width) {
+        o.width = std::max(1, static_cast<int>(std::lround(static_cast<double>(*o.height) * scene.width / scene.height)));
+    }
+    if (o.width) scene.width = *o.width;
+    if (o.height) scene.height = *o.height;
+    if (o.samples) scene.samples = *o.samples;
+
+    debug::TraceRequest request;
+    if (o.pixel) {
+        debug::PixelSelection pixel = debug::parsePixelSelection("--pixel", *o.pixel, scene);
+        request.kind = debug::TraceRequest::Kind::Pixel;
+        request.x = pixel.x;
+        request.y = pixel.y;
+    } else {
+        debug::TriangleSelection triangle = debug::parseTriangleSelection("--triangle", *o.triangle, scene);
+        request.kind = debug::TraceRequest::Kind::Triangle;
+        request.instanceIndex = triangle.instanceIndex;
+        request.triangleIndex = triangle.triangleIndex;
+    }
+
+    debug::PipelineTracer tracer(request, o.scenePath);
+    RenderOptions options;
+    options.observer = &tracer;
+    options.backend = &tracer;
+    renderScene(scene, options);
+
+    std::string report;
+    if (request.kind == debug::TraceRequest::Kind::Pixel) {
+        report = o.json ? debug::formatPixelTraceJson(tracer.pixelTrace()) : debug::formatPixelTraceText(tracer.pixelTrace());
+    } else {
+        report = o.json ? debug::formatTriangleTraceJson(tracer.triangleTrace())
+                        : debug::formatTriangleTraceText(tracer.triangleTrace());
+    }
+    if (o.output) writeTextFileAtomically(*o.output, report);
+    else std::cout << report;
+    return kExitSuccess;
 }
 
 }  // namespace rasterpipe::cli
