@@ -80,6 +80,26 @@ TEST(Angles, FixedXyzIsTheNotesProductAndRotatesKnownVectors) {
               kTight);
 }
 
+TEST(Angles, DegreeTrigIsExactAtQuarterTurns) {
+    for (double d = -1080; d <= 1080; d += 90) {
+        CosSin<double> cs = cosSinDegrees(d);
+        int quarter = ((static_cast<int>(d) / 90) % 4 + 4) % 4;
+        EXPECT_EQ(cs.cos, (quarter == 0 ? 1.0 : quarter == 2 ? -1.0 : 0.0)) << d;
+        EXPECT_EQ(cs.sin, (quarter == 1 ? 1.0 : quarter == 3 ? -1.0 : 0.0)) << d;
+        EXPECT_FALSE(std::signbit(cs.cos) && cs.cos == 0) << d;
+    }
+    EXPECT_EQ(cosSinDegrees(45.0).cos, cosSinDegrees(45.0).sin);
+    EXPECT_EQ(cosSinDegrees(-135.0).cos, cosSinDegrees(-135.0).sin);
+    EXPECT_EQ(cosSinDegrees(135.0).cos, -cosSinDegrees(135.0).sin);
+    // Elsewhere: within two ulps (ε for |x| ≤ 1) of cos and sin evaluated in long double.
+    // (cos(radians(d)) in double is worse for large d: radians(d) rounds in proportion to d.)
+    for (double d = -400; d < 400; d += 7.3) {
+        long double x = static_cast<long double>(d) * (std::numbers::pi_v<long double> / 180);
+        EXPECT_NEAR(cosSinDegrees(d).cos, static_cast<double>(std::cos(x)), std::numeric_limits<double>::epsilon()) << d;
+        EXPECT_NEAR(cosSinDegrees(d).sin, static_cast<double>(std::sin(x)), std::numeric_limits<double>::epsilon()) << d;
+    }
+}
+
 TEST(Angles, DegreePathIsExactAtQuarterTurnsAndAgreesWithRadians) {
     Mat3d m = fixedAnglesDegreesToMatrix(AxisOrder{0, 1, 2}, Vec3d{0, 90, 0});
     EXPECT_EQ(m, Mat3d::fromRows({0, 0, 1}, {0, 1, 0}, {-1, 0, 0}));

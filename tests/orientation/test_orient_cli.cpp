@@ -118,8 +118,9 @@ TEST(OrientCli, JsonMatchesHandComputedValues) {
     std::vector<double> matrix = j["matrix"];
     EXPECT_EQ(matrix, (std::vector<double>{0, -1, 0, 1, 0, 0, 0, 0, 1}));  // x ↦ y, exact at 90°
     std::vector<double> quat = j["quat"];
-    EXPECT_NEAR(quat[0], std::sqrt(0.5), 1e-16);
-    EXPECT_NEAR(quat[3], std::sqrt(0.5), 1e-16);
+    // cos 45° = sin 45° exactly (degree_trig.hpp); normalization may move both by an ulp.
+    EXPECT_EQ(quat[0], quat[3]);
+    EXPECT_DOUBLE_EQ(quat[0], std::sqrt(0.5));
     EXPECT_EQ(j["axis-angle"], (nlohmann::json{90, 0, 0, 1}));
     std::vector<double> expmap = j["expmap"];
     EXPECT_NEAR(expmap[2], std::numbers::pi / 2, 1e-15);
