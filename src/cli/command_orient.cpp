@@ -213,7 +213,7 @@ std::string batchLine(std::string_view line) {
     nlohmann::json object;
     try {
         object = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::parse_error& error) {
+    } catch (const nlohmann::json::exception& error) {  // parse_error, and out_of_range for 1e400
         std::string what = error.what();
         std::size_t bracket = what.find("] ");
         return errorLine("not valid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)),
@@ -225,6 +225,9 @@ std::string batchLine(std::string_view line) {
         return jsonLine(batchRequest(object), id);
     } catch (const LineError& error) {
         return errorLine(error.message, id);
+    } catch (const std::exception& error) {
+        // Not expected; but one line must never end the batch.
+        return errorLine(std::string("internal error: ") + error.what(), id);
     }
 }
 
