@@ -59,6 +59,8 @@ std::vector<double> parseNumbers(std::string_view text) {
         std::string_view word = trim(text.substr(start, comma == std::string_view::npos ? text.npos : comma - start));
         if (word.empty()) fail(concat("expected a comma-separated list of numbers, got '", text, "'"));
         std::string_view digits = word.front() == '+' ? word.substr(1) : word;
+        if (digits.size() != word.size() && !digits.empty() && (digits.front() == '-' || digits.front() == '+'))
+            fail(concat("'", word, "' is not a number"));
         double value = 0;
         auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
         if (error == std::errc::result_out_of_range) fail(concat("'", word, "' is out of range"));

@@ -83,6 +83,8 @@ TEST(Spec, RejectsBadInputWithAClearProblem) {
     EXPECT_TRUE(contains(problemOf("fixed-xyz:1,,3"), "comma-separated"));
     EXPECT_TRUE(contains(problemOf("fixed-xyz:1,2,abc"), "'abc' is not a number"));
     EXPECT_TRUE(contains(problemOf("fixed-xyz:1,2,3x"), "'3x' is not a number"));
+    EXPECT_TRUE(contains(problemOf("fixed-xyz:1,2,+-3"), "'+-3' is not a number"));
+    EXPECT_TRUE(contains(problemOf("fixed-xyz:1,2,0x10"), "'0x10' is not a number"));
     EXPECT_TRUE(contains(problemOf("fixed-xyz:1,nan,3"), "NaN or infinite"));
     EXPECT_TRUE(contains(problemOf("quat:inf,0,0,0"), "NaN or infinite"));
     EXPECT_TRUE(contains(problemOf("fixed-xyz:1e999,0,0"), "out of range"));
