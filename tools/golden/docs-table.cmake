@@ -20,9 +20,10 @@ string(SUBSTRING "${docs}" ${table_start} ${table_length} current)
 
 if(GOLDEN_MODE STREQUAL "check")
   if(NOT current STREQUAL table)
-    message(FATAL_ERROR "${GOLDEN_DOCS}: the table of golden tests is out of date with the "
+    message(NOTICE "${GOLDEN_DOCS}: the table of golden tests is out of date with the "
       "rasterpipe_add_golden_test() calls. Regenerate it with\n  tools/update-golden --docs\n"
       "Expected:\n${table}\nFound:\n${current}")
+    message(FATAL_ERROR "golden.docs_up_to_date failed")
   endif()
 elseif(GOLDEN_MODE STREQUAL "write")
   string(SUBSTRING "${docs}" 0 ${table_start} head)

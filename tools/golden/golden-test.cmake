@@ -29,6 +29,14 @@ file(MAKE_DIRECTORY "${GOLDEN_OUTPUT_DIR}")
 set(threshold_options --fail ${GOLDEN_FAIL} --failpercent ${GOLDEN_FAILPERCENT}
     --hardfail ${GOLDEN_HARDFAIL} --warn ${GOLDEN_WARN} --warnpercent ${GOLDEN_WARNPERCENT})
 
+# Prints the variable `failure` verbatim (CMake re-wraps FATAL_ERROR text, which would break
+# the summary line and the paths; and the summary's ';' must not pass through a list) and
+# stops with a non-zero exit code.
+macro(golden_fail)
+  message(NOTICE "${failure}")
+  message(FATAL_ERROR "${test_name} failed")
+endmacro()
+
 # The one render command (both modes).
 function(golden_render output)
   file(REMOVE "${output}")
@@ -38,7 +46,8 @@ function(golden_render output)
     RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT result EQUAL 0 OR NOT EXISTS "${output}")
     list(JOIN command " " shown)
-    message(FATAL_ERROR "${test_name}: the render failed (exit ${result}):\n  ${shown}\n${out}${err}")
+    string(CONCAT failure "${test_name}: the render failed (exit ${result}):\n  ${shown}\n${out}${err}")
+    golden_fail()
   endif()
 endfunction()
 
@@ -46,9 +55,10 @@ if(GOLDEN_MODE STREQUAL "test")
   # Stale pictures from an earlier run must never pass for this run's.
   file(REMOVE "${actual}" "${diff}" "${side}")
   if(NOT EXISTS "${reference}")
-    message(FATAL_ERROR "${test_name}: there is no reference ${reference_shown}.\n"
+    string(CONCAT failure "${test_name}: there is no reference ${reference_shown}.\n"
       "Create it on purpose, look at it, and commit it saying why:\n"
       "  tools/update-golden --build-dir ${GOLDEN_BINARY_DIR} ${GOLDEN_NAME}")
+    golden_fail()
   endif()
   golden_render("${actual}")
   execute_process(COMMAND "${GOLDEN_RASTERPIPE}" compare "${actual}" "${reference}"
@@ -65,13 +75,14 @@ if(GOLDEN_MODE STREQUAL "test")
     set(what "the comparison could not be made (exit ${result})")
   endif()
   list(JOIN threshold_options " " thresholds_shown)
-  message(FATAL_ERROR "${test_name}: ${what}\n"
+  string(CONCAT failure "${test_name}: ${what}\n"
     "  ${summary}${err}\n"
     "  actual:       ${actual}\n"
     "  difference:   ${diff}\n"
     "  side by side: ${side}   (expected | actual | difference)\n"
     "  thresholds: ${thresholds_shown}\n"
     "  If the change is intended: tools/update-golden --build-dir ${GOLDEN_BINARY_DIR} ${GOLDEN_NAME}")
+  golden_fail()
 elseif(GOLDEN_MODE STREQUAL "update")
   golden_render("${candidate}")
   if(NOT EXISTS "${reference}")
