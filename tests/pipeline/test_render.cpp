@@ -95,8 +95,6 @@ TEST(Render, MultisamplingBlendsEdgesOnlyInLinearLight) {
     s.background = {0, 0, 0, 1};
     // A white square covering the left half exactly up to x = 16 (pixel edges): no pixel is
     // partly covered; then shifted by half a pixel, column 16 is half covered.
-    Mat4d toLeftHalf = scale(Vec3d{1, 1, 1});
-    (void)toLeftHalf;
     double halfWidth = std::tan(0.4) * 5;  // at the plane z = 0, the view spans ±halfWidth
     auto square = [&](double right) {
         double width = right + halfWidth;  // from the left edge of the view to `right`
