@@ -74,40 +74,16 @@ struct Mat4 {
         return m[3][0] == T(0) && m[3][1] == T(0) && m[3][2] == T(0) && m[3][3] == T(1);
     }
 
-    constexpr T determinant() const {
-        const auto& a = m;
-        T s0 = a[0][0] * a[1][1] - a[1][0] * a[0][1];
-        T s1 = a[0][0] * a[1][2] - a[1][0] * a[0][2];
-        T s2 = a[0][0] * a[1][3] - a[1][0] * a[0][3];
-        T s3 = a[0][1] * a[1][2] - a[1][1] * a[0][2];
-        T s4 = a[0][1] * a[1][3] - a[1][1] * a[0][3];
-        T s5 = a[0][2] * a[1][3] - a[1][2] * a[0][3];
-        T c5 = a[2][2] * a[3][3] - a[3][2] * a[2][3];
-        T c4 = a[2][1] * a[3][3] - a[3][1] * a[2][3];
-        T c3 = a[2][1] * a[3][2] - a[3][1] * a[2][2];
-        T c2 = a[2][0] * a[3][3] - a[3][0] * a[2][3];
-        T c1 = a[2][0] * a[3][2] - a[3][0] * a[2][2];
-        T c0 = a[2][0] * a[3][1] - a[3][0] * a[2][1];
-        return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
-    }
+    constexpr T determinant() const { return cofactorPairs().determinant(); }
 
     // General inverse by 2×2 sub-determinants (Laplace expansion along row pairs).
     // A singular matrix returns all zeros; callers that can meet one check determinant().
     constexpr Mat4 inverse() const {
         const auto& a = m;
-        T s0 = a[0][0] * a[1][1] - a[1][0] * a[0][1];
-        T s1 = a[0][0] * a[1][2] - a[1][0] * a[0][2];
-        T s2 = a[0][0] * a[1][3] - a[1][0] * a[0][3];
-        T s3 = a[0][1] * a[1][2] - a[1][1] * a[0][2];
-        T s4 = a[0][1] * a[1][3] - a[1][1] * a[0][3];
-        T s5 = a[0][2] * a[1][3] - a[1][2] * a[0][3];
-        T c5 = a[2][2] * a[3][3] - a[3][2] * a[2][3];
-        T c4 = a[2][1] * a[3][3] - a[3][1] * a[2][3];
-        T c3 = a[2][1] * a[3][2] - a[3][1] * a[2][2];
-        T c2 = a[2][0] * a[3][3] - a[3][0] * a[2][3];
-        T c1 = a[2][0] * a[3][2] - a[3][0] * a[2][2];
-        T c0 = a[2][0] * a[3][1] - a[3][0] * a[2][1];
-        T det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
+        const CofactorPairs p = cofactorPairs();
+        const T s0 = p.s[0], s1 = p.s[1], s2 = p.s[2], s3 = p.s[3], s4 = p.s[4], s5 = p.s[5];
+        const T c0 = p.c[0], c1 = p.c[1], c2 = p.c[2], c3 = p.c[3], c4 = p.c[4], c5 = p.c[5];
+        T det = p.determinant();
         Mat4 r;
         if (det == T(0)) return r;
         T inv = T(1) / det;
@@ -142,6 +118,26 @@ struct Mat4 {
         return r;
     }
 
+private:
+    // The 2×2 determinants of rows 0–1 (s) and rows 2–3 (c) that both determinant() and
+    // inverse() are built from.
+    struct CofactorPairs {
+        T s[6], c[6];
+        constexpr T determinant() const {
+            return s[0] * c[5] - s[1] * c[4] + s[2] * c[3] + s[3] * c[2] - s[4] * c[1] + s[5] * c[0];
+        }
+    };
+    constexpr CofactorPairs cofactorPairs() const {
+        const auto& a = m;
+        return {{a[0][0] * a[1][1] - a[1][0] * a[0][1], a[0][0] * a[1][2] - a[1][0] * a[0][2],
+                 a[0][0] * a[1][3] - a[1][0] * a[0][3], a[0][1] * a[1][2] - a[1][1] * a[0][2],
+                 a[0][1] * a[1][3] - a[1][1] * a[0][3], a[0][2] * a[1][3] - a[1][2] * a[0][3]},
+                {a[2][0] * a[3][1] - a[3][0] * a[2][1], a[2][0] * a[3][2] - a[3][0] * a[2][2],
+                 a[2][0] * a[3][3] - a[3][0] * a[2][3], a[2][1] * a[3][2] - a[3][1] * a[2][2],
+                 a[2][1] * a[3][3] - a[3][1] * a[2][3], a[2][2] * a[3][3] - a[3][2] * a[2][3]}};
+    }
+
+public:
     friend constexpr Mat4 operator*(const Mat4& a, const Mat4& b) {
         Mat4 r;
         for (int i = 0; i < 4; ++i)
