@@ -1,14 +1,139 @@
-// `rasterpipe stages`: not implemented yet (see the issue that owns it).
+// `rasterpipe stages SCENE -o DIR`: one picture per space of the pipeline, with a legend,
+// and a JSON file of every stage's vertex data (debug/stage_pictures.hpp,
+// debug/stage_recorder.hpp; docs/debugging.md shows them).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <iostream>
+#include <optional>
+#include <string>
 
+#include <rasterpipe/debug/stage_pictures.hpp>
+#include <rasterpipe/debug/stage_recorder.hpp>
+#include <rasterpipe/debug/trace_target.hpp>
+#include <rasterpipe/image/png_output.hpp>
+#include <rasterpipe/io/atomic_output.hpp>
+#include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/pipeline/render.hpp>
+#include <rasterpipe/raster/fixed_point.hpp>
+#include <rasterpipe/raster/sample_pattern.hpp>
+
+#include "arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
 namespace rasterpipe::cli {
 
-int runStages(const Arguments&) {
-    std::cerr << "rasterpipe stages: not implemented yet\n";
-    return kExitBadInput;
+namespace {
+
+constexpr const char* kStagesUsage = R"(usage: rasterpipe stages SCENE -o DIR [options]
+
+Renders SCENE and writes into DIR (which must exist):
+  1-world.png    world space from an overview camera: the scene, the eye and its frustum
+  2-eye.png      eye space: the eye at the origin looking down -z, seen from the side
+  3-ndc.png      clip space after the divide: the NDC cube, what clipping kept in the
+                 objects' colours and what it cut away in red
+  4-screen.png   screen space: the final image with every triangle's outline
+  stages.json    every stage's vertex data: object, world, eye, clip (with outcodes),
+                 clipped polygons (weights, planes), NDC, screen, fan pieces and culling
+
+options:
+  --width W, --height H    picture size (default: the scene's, shrunk to fit 400x300)
+  --samples N              samples per pixel (default: the scene's)
+  --scene N, --camera N|NAME   glTF: as for render
+  -q, --quiet              print nothing on success
+
+exit codes: 0 written, 2 bad input, 3 internal error
+)";
+
+// Pictures small enough for golden tests and a glance, unless asked otherwise.
+constexpr int kDefaultMaxWidth = 400;
+constexpr int kDefaultMaxHeight = 300;
+
+struct StagesOptions {
+    std::string scenePath;
+    std::string outputDir;
+    std::optional<int> width, height, samples;
+    GltfLoadOptions gltf;
+    bool quiet = false;
+};
+
+StagesOptions parseStagesArguments(const Arguments& args) {
+    StagesOptions o;
+    ArgumentCursor cursor(args);
+    while (!cursor.done()) {
+        std::string word = cursor.next();
+        if (word == "-o" || word == "--output") o.outputDir = cursor.valueFor(word);
+        else if (word == "--width") o.width = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+        else if (word == "--height") o.height = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+        else if (word == "--samples") {
+            o.samples = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+            if (!isSupportedSampleCount(*o.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
+        } else if (word == "--scene") {
+            std::string text = cursor.valueFor(word);
+            o.gltf.sceneIndex = text == "0" ? 0 : ArgumentCursor::parsePositiveInt(word, text);
+        } else if (word == "--camera") {
+            o.gltf.camera = cursor.valueFor(word);
+        } else if (word == "-q" || word == "--quiet") {
+            o.quiet = true;
+        } else if (!word.empty() && word[0] == '-') {
+            throw InputError("", word, "unknown option (see 'rasterpipe stages --help')");
+        } else if (o.scenePath.empty()) {
+            o.scenePath = word;
+        } else {
+            throw InputError("", word, "unexpected argument: only one scene at a time");
+        }
+    }
+    if (o.scenePath.empty()) throw InputError("", "", "no scene given (see 'rasterpipe stages --help')");
+    if (o.outputDir.empty()) throw InputError("", "", "no output directory given: use -o DIR");
+    for (const auto& size : {o.width, o.height}) {
+        if (size && *size > kMaxImageDimension) {
+            throw InputError("", size == o.width ? "--width" : "--height", "must be at most " + std::to_string(kMaxImageDimension));
+        }
+    }
+    return o;
+}
+
+}  // namespace
+
+int runStages(const Arguments& args) {
+    for (const std::string& a : args) {
+        if (a == "--help" || a == "-h") {
+            std::cout << kStagesUsage;
+            return kExitSuccess;
+        }
+    }
+    StagesOptions o = parseStagesArguments(args);
+    std::filesystem::path dir = o.outputDir;
+    if (!std::filesystem::is_directory(dir)) throw InputError(o.outputDir, "", "the output directory does not exist");
+
+    Scene scene = debug::loadSceneFile(o.scenePath, o.gltf);
+    double aspect = static_cast<double>(scene.width) / scene.height;
+    if (o.width && !o.height) o.height = std::max(1, static_cast<int>(std::lround(*o.width / aspect)));
+    if (o.height && !o.width) o.width = std::max(1, static_cast<int>(std::lround(*o.height * aspect)));
+    if (!o.width) {
+        double shrink = std::min({1.0, kDefaultMaxWidth / static_cast<double>(scene.width),
+                                  kDefaultMaxHeight / static_cast<double>(scene.height)});
+        o.width = std::max(1, static_cast<int>(std::lround(scene.width * shrink)));
+        o.height = std::max(1, static_cast<int>(std::lround(scene.height * shrink)));
+    }
+    scene.width = *o.width;
+    scene.height = *o.height;
+    if (o.samples) scene.samples = *o.samples;
+
+    debug::StageRecorder recorder;
+    RenderOptions options;
+    options.observer = &recorder;
+    RenderResult result = renderScene(scene, options);
+    std::vector<debug::StagePicture> pictures = debug::makeStagePictures(scene, recorder.recording(), result.framebuffer);
+    for (const debug::StagePicture& picture : pictures) writeSrgb8Image(dir / picture.fileName, picture.image);
+    writeTextFileAtomically(dir / "stages.json", debug::formatStageDataJson(recorder.recording(), o.scenePath));
+    if (!o.quiet) {
+        std::cout << "rasterpipe stages: wrote";
+        for (const debug::StagePicture& picture : pictures) std::cout << " " << picture.fileName;
+        std::cout << " and stages.json to " << o.outputDir << " (" << scene.width << "x" << scene.height << ")\n";
+    }
+    return kExitSuccess;
 }
 
 }  // namespace rasterpipe::cli

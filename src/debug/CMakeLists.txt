@@ -5,7 +5,10 @@ add_library(rasterpipe_debug STATIC
   pipeline_tracer.cpp
   trace_json.cpp
   trace_text.cpp
-  trace_target.cpp)
+  trace_target.cpp
+  bitmap_font.cpp
+  stage_recorder.cpp
+  stage_pictures.cpp)
 target_include_directories(rasterpipe_debug PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(rasterpipe_debug
   PUBLIC rasterpipe_math rasterpipe_pipeline rasterpipe_scene rasterpipe_gltf rasterpipe_image
