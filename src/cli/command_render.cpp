@@ -136,6 +136,7 @@ int runRender(const Arguments& args) {
     } else {
         throw InputError(o.scenePath, "", "unknown scene type: expected .json, .gltf or .glb");
     }
+    for (const std::string& warning : scene.warnings) std::cerr << "rasterpipe render: warning: " << warning << "\n";
     if (o.width && !o.height) {
         o.height = std::max(1, static_cast<int>(std::lround(static_cast<double>(*o.width) * scene.height / scene.width)));
     } else if (o.height && !o.width) {

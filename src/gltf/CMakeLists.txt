@@ -1,2 +1,10 @@
-add_library(rasterpipe_gltf STATIC gltf_scene.cpp)
-target_link_libraries(rasterpipe_gltf PUBLIC rasterpipe_pipeline rasterpipe_io PRIVATE rasterpipe_warnings)
+# glTF 2.0 through tinygltf (a Debian shared library) with images decoded by OpenImageIO.
+add_library(rasterpipe_gltf STATIC
+  gltf_accessor.cpp
+  gltf_geometry.cpp
+  gltf_images.cpp
+  gltf_materials.cpp
+  gltf_scene.cpp)
+target_link_libraries(rasterpipe_gltf
+  PUBLIC rasterpipe_pipeline rasterpipe_io
+  PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO rasterpipe_image rasterpipe_warnings)

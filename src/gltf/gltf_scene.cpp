@@ -1,12 +1,403 @@
-// Placeholder until the glTF issue lands.
+// The glTF entry points: tinygltf loading, the node hierarchy, cameras and lights.
 #include <rasterpipe/gltf/gltf_scene.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+
+#include <tiny_gltf.h>
+
 #include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/math/transforms.hpp>
+
+#include "gltf_geometry.hpp"
+#include "gltf_images.hpp"
+#include "gltf_materials.hpp"
 
 namespace rasterpipe {
 
-Scene loadGltfScene(const std::filesystem::path& path, const GltfLoadOptions&) {
-    throw InputError(path.string(), "", "glTF scenes are not supported yet");
+namespace {
+
+using gltf::ImageDecoder;
+
+// Extensions whose absence would change the picture and that rasterpipe implements.
+const char* const kSupportedExtensions[] = {
+    "KHR_materials_unlit",     "KHR_texture_transform",           "KHR_lights_punctual",
+    "KHR_mesh_quantization",   "KHR_materials_emissive_strength",
+};
+
+// More vertices than this across one scene is an absurd count (several GB of vertices).
+constexpr std::size_t kMaxSceneVertices = std::size_t{1} << 27;
+
+// The automatic camera's vertical field of view.
+constexpr double kAutoCameraFovYDegrees = 40.0;
+
+std::string indexPlace(const char* array, std::size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
+
+double checkedNumber(double v, const std::string& file, const std::string& place) {
+    if (!std::isfinite(v)) throw InputError(file, place, "expected a finite number");
+    return v;
+}
+
+// A node's local TM (§3.5.2): its matrix (column-major) or T · R · S.
+Mat4d localTransform(const tinygltf::Node& node, const std::string& file, const std::string& place) {
+    if (!node.matrix.empty()) {
+        if (node.matrix.size() != 16) throw InputError(file, place + ".matrix", "expected 16 numbers");
+        if (!node.translation.empty() || !node.rotation.empty() || !node.scale.empty()) {
+            throw InputError(file, place, "has both a matrix and TRS properties (§3.5.2 allows one or the other)");
+        }
+        double values[16];
+        for (int i = 0; i < 16; ++i) values[i] = checkedNumber(node.matrix[i], file, place + ".matrix");
+        Mat4d m = Mat4d::fromColumnMajor(values);
+        if (!m.isAffine()) throw InputError(file, place + ".matrix", "the last row must be 0, 0, 0, 1 (§3.5.2)");
+        return m;
+    }
+    Mat4d t = Mat4d::identity(), r = Mat4d::identity(), s = Mat4d::identity();
+    if (!node.translation.empty()) {
+        if (node.translation.size() != 3) throw InputError(file, place + ".translation", "expected 3 numbers");
+        t = translate(Vec3d{checkedNumber(node.translation[0], file, place + ".translation"),
+                            checkedNumber(node.translation[1], file, place + ".translation"),
+                            checkedNumber(node.translation[2], file, place + ".translation")});
+    }
+    if (!node.rotation.empty()) {
+        if (node.rotation.size() != 4) throw InputError(file, place + ".rotation", "expected 4 numbers (x, y, z, w)");
+        // glTF stores the unit quaternion as (x, y, z, w); rasterpipe's convention is [s, v].
+        double x = checkedNumber(node.rotation[0], file, place + ".rotation");
+        double y = checkedNumber(node.rotation[1], file, place + ".rotation");
+        double z = checkedNumber(node.rotation[2], file, place + ".rotation");
+        double w = checkedNumber(node.rotation[3], file, place + ".rotation");
+        double len = std::sqrt(x * x + y * y + z * z + w * w);
+        if (!(len > 0)) throw InputError(file, place + ".rotation", "the quaternion is zero");
+        x /= len, y /= len, z /= len, w /= len;
+        Mat3d q = Mat3d::fromRows({1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                                  {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+                                  {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)});
+        r = Mat4d::fromMat3(q);
+    }
+    if (!node.scale.empty()) {
+        if (node.scale.size() != 3) throw InputError(file, place + ".scale", "expected 3 numbers");
+        s = scale(Vec3d{checkedNumber(node.scale[0], file, place + ".scale"),
+                        checkedNumber(node.scale[1], file, place + ".scale"),
+                        checkedNumber(node.scale[2], file, place + ".scale")});
+    }
+    return t * r * s;
+}
+
+// The rigid part of a camera node's world TM: §3.10.1 says camera nodes should not scale;
+// if one does, its axes are re-normalised (Gram–Schmidt) so that the view stays rigid.
+Mat4d rigidPart(const Mat4d& m) {
+    Vec3d x = normalize(m.column(0).xyz());
+    Vec3d y = m.column(1).xyz();
+    y = normalize(y - x * dot(x, y));
+    Vec3d z = cross(x, y);
+    Mat4d r = Mat4d::identity();
+    for (int i = 0; i < 3; ++i) {
+        r.m[i][0] = x[i];
+        r.m[i][1] = y[i];
+        r.m[i][2] = z[i];
+        r.m[i][3] = m.m[i][3];
+    }
+    return r;
+}
+
+Camera cameraFrom(const tinygltf::Camera& c, const std::string& file, const std::string& place) {
+    Camera camera;
+    if (c.type == "perspective") {
+        const auto& p = c.perspective;
+        camera.kind = ProjectionKind::Perspective;
+        if (!(p.yfov > 0 && p.yfov < std::numbers::pi)) throw InputError(file, place + ".perspective.yfov", "must be in (0, π)");
+        if (!(p.znear > 0)) throw InputError(file, place + ".perspective.znear", "must be greater than 0");
+        if (p.aspectRatio < 0) throw InputError(file, place + ".perspective.aspectRatio", "must be greater than 0");
+        camera.yfov = p.yfov;
+        camera.znear = p.znear;
+        if (p.aspectRatio > 0) camera.aspectRatio = p.aspectRatio;
+        // tinygltf reads an absent zfar as 0: the infinite projection (§3.10.3.1).
+        camera.zfar = p.zfar > 0 ? p.zfar : std::numeric_limits<double>::infinity();
+        if (!(camera.zfar > camera.znear)) throw InputError(file, place + ".perspective.zfar", "must be greater than znear");
+    } else if (c.type == "orthographic") {
+        const auto& o = c.orthographic;
+        camera.kind = ProjectionKind::Orthographic;
+        if (o.xmag == 0 || o.ymag == 0) throw InputError(file, place + ".orthographic", "xmag and ymag must not be zero");
+        if (o.znear < 0) throw InputError(file, place + ".orthographic.znear", "must not be negative");
+        if (!(o.zfar > o.znear)) throw InputError(file, place + ".orthographic.zfar", "must be greater than znear");
+        camera.xmag = o.xmag;
+        camera.ymag = o.ymag;
+        camera.znear = o.znear;
+        camera.zfar = o.zfar;
+    } else {
+        throw InputError(file, place + ".type", "expected \"perspective\" or \"orthographic\", got \"" + c.type + "\"");
+    }
+    return camera;
+}
+
+Light lightFrom(const tinygltf::Model& model, int index, const Mat4d& world, const std::string& file,
+                const std::string& place, std::vector<std::string>& warnings) {
+    if (index < 0 || static_cast<std::size_t>(index) >= model.lights.size()) {
+        throw InputError(file, place, "light " + std::to_string(index) + " does not exist");
+    }
+    const tinygltf::Light& l = model.lights[static_cast<std::size_t>(index)];
+    const std::string lightPlace = "extensions.KHR_lights_punctual.lights[" + std::to_string(index) + "]";
+    Light light;
+    if (l.color.size() == 3) {
+        light.color = {static_cast<float>(l.color[0]), static_cast<float>(l.color[1]), static_cast<float>(l.color[2])};
+    }
+    if (!std::isfinite(l.intensity) || l.intensity < 0) throw InputError(file, lightPlace + ".intensity", "must be ≥ 0");
+    light.intensity = static_cast<float>(l.intensity);
+    if (l.type == "directional") {
+        light.kind = Light::Kind::Directional;
+        // §KHR_lights_punctual: the light points down its node's −z.
+        light.direction = normalize(transformDirection(world, Vec3d{0, 0, -1}));
+    } else if (l.type == "point" || l.type == "spot") {
+        light.kind = Light::Kind::Point;
+        light.position = transformPoint(world, Vec3d{0, 0, 0});
+        if (l.type == "spot") {
+            warnings.push_back(file + ": " + lightPlace + ": spot lights are rendered as point lights (no cone)");
+        }
+    } else {
+        throw InputError(file, lightPlace + ".type", "expected directional, point or spot, got \"" + l.type + "\"");
+    }
+    return light;
+}
+
+tinygltf::Model loadModel(const std::filesystem::path& path, ImageDecoder& images, std::vector<std::string>& warnings) {
+    const std::string file = path.string();
+    std::error_code error;
+    if (!std::filesystem::exists(path, error)) throw InputError(file, "", "no such file");
+    if (std::filesystem::is_directory(path, error)) throw InputError(file, "", "is a directory, not a file");
+    tinygltf::TinyGLTF loader;
+    images.install(loader);
+    tinygltf::Model model;
+    std::string err, warn;
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    bool ok = ext == ".glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, file)
+                            : loader.LoadASCIIFromFile(&model, &err, &warn, file);
+    auto trim = [](std::string s) {
+        while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+        for (char& c : s)
+            if (c == '\n') c = ';';
+        return s;
+    };
+    if (!ok) throw InputError(file, "", "tinygltf rejects the file: " + trim(err.empty() ? warn : err));
+    images.finish(model);
+    if (!warn.empty()) warnings.push_back(file + ": tinygltf: " + trim(warn));
+    for (std::size_t i = 0; i < model.extensionsRequired.size(); ++i) {
+        const std::string& name = model.extensionsRequired[i];
+        bool supported = std::find(std::begin(kSupportedExtensions), std::end(kSupportedExtensions), name) !=
+                         std::end(kSupportedExtensions);
+        if (!supported) {
+            throw InputError(file, indexPlace("extensionsRequired", i),
+                             "the file requires the extension " + name + ", which rasterpipe does not implement");
+        }
+    }
+    return model;
+}
+
+}  // namespace
+
+GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int> sceneIndex) {
+    const std::string file = path.string();
+    GltfContent content;
+    ImageDecoder images(file);
+    tinygltf::Model model = loadModel(path, images, content.warnings);
+
+    // The roots: the chosen scene's nodes; without any scene, every node without a parent.
+    std::vector<int> roots;
+    if (sceneIndex) {
+        if (*sceneIndex < 0 || static_cast<std::size_t>(*sceneIndex) >= model.scenes.size()) {
+            throw InputError(file, "--scene", "scene " + std::to_string(*sceneIndex) + " does not exist (the file has " +
+                                                  std::to_string(model.scenes.size()) + ")");
+        }
+    }
+    int chosen = sceneIndex ? *sceneIndex : model.defaultScene;
+    if (chosen >= static_cast<int>(model.scenes.size())) {
+        throw InputError(file, "scene", "scene " + std::to_string(chosen) + " does not exist");
+    }
+    if (chosen < 0 && !model.scenes.empty()) chosen = 0;
+    if (chosen >= 0) {
+        roots = model.scenes[static_cast<std::size_t>(chosen)].nodes;
+    } else {
+        std::vector<bool> isChild(model.nodes.size(), false);
+        for (const auto& node : model.nodes)
+            for (int c : node.children)
+                if (c >= 0 && static_cast<std::size_t>(c) < model.nodes.size()) isChild[static_cast<std::size_t>(c)] = true;
+        for (std::size_t i = 0; i < model.nodes.size(); ++i)
+            if (!isChild[i]) roots.push_back(static_cast<int>(i));
+        if (!roots.empty()) content.warnings.push_back(file + ": the file has no scene; rendering every root node");
+    }
+
+    // Depth-first, children in order, with an explicit stack (a deep hierarchy must not
+    // overflow the call stack). Each node may be reached once: a second visit means a cycle
+    // or a node with two parents, which §3.5.3 forbids.
+    std::vector<bool> visited(model.nodes.size(), false);
+    std::map<std::pair<int, int>, std::shared_ptr<const ObjectSpaceMesh>> meshes;
+    std::map<int, Material> materials;
+    std::size_t totalVertices = 0;
+    struct Pending {
+        int node;
+        Mat4d parentToWorld;
+        std::string reachedFrom;
+    };
+    std::vector<Pending> stack;
+    for (std::size_t i = roots.size(); i-- > 0;) stack.push_back({roots[i], Mat4d::identity(), "scenes[" + std::to_string(chosen) + "].nodes[" + std::to_string(i) + "]"});
+    while (!stack.empty()) {
+        Pending item = std::move(stack.back());
+        stack.pop_back();
+        if (item.node < 0 || static_cast<std::size_t>(item.node) >= model.nodes.size()) {
+            throw InputError(file, item.reachedFrom, "node " + std::to_string(item.node) + " does not exist");
+        }
+        const std::size_t n = static_cast<std::size_t>(item.node);
+        const std::string place = indexPlace("nodes", n);
+        if (visited[n]) {
+            throw InputError(file, place, "is reached twice (from " + item.reachedFrom +
+                                              "): the node hierarchy has a cycle or a node with two parents (§3.5.3)");
+        }
+        visited[n] = true;
+        const tinygltf::Node& node = model.nodes[n];
+        const Mat4d world = item.parentToWorld * localTransform(node, file, place);
+        if (node.mesh >= 0) {
+            if (static_cast<std::size_t>(node.mesh) >= model.meshes.size()) {
+                throw InputError(file, place + ".mesh", "mesh " + std::to_string(node.mesh) + " does not exist");
+            }
+            if (world.upperLeft3x3().determinant() == 0) {
+                content.warnings.push_back(file + ": " + place + ": its world transform is singular; its mesh is not drawn");
+            } else {
+                const tinygltf::Mesh& mesh = model.meshes[static_cast<std::size_t>(node.mesh)];
+                for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+                    const std::string primitivePlace = indexPlace("meshes", static_cast<std::size_t>(node.mesh)) + "." + indexPlace("primitives", p);
+                    auto key = std::make_pair(node.mesh, static_cast<int>(p));
+                    auto it = meshes.find(key);
+                    if (it == meshes.end()) {
+                        std::string warning;
+                        auto read = gltf::readPrimitive(model, mesh.primitives[p], file, primitivePlace, warning);
+                        if (!warning.empty()) content.warnings.push_back(warning);
+                        if (read) {
+                            read->name = mesh.name.empty() ? primitivePlace : mesh.name;
+                            totalVertices += read->vertices.size();
+                            if (totalVertices > kMaxSceneVertices) {
+                                throw InputError(file, primitivePlace, "the scene holds an absurd number of vertices (more than " +
+                                                                           std::to_string(kMaxSceneVertices) + ")");
+                            }
+                        }
+                        it = meshes.emplace(key, std::move(read)).first;
+                    }
+                    if (!it->second) continue;
+                    const int materialIndex = mesh.primitives[p].material;
+                    auto m = materials.find(materialIndex);
+                    if (m == materials.end()) {
+                        if (materialIndex >= static_cast<int>(model.materials.size())) {
+                            throw InputError(file, primitivePlace + ".material", "material " + std::to_string(materialIndex) + " does not exist");
+                        }
+                        m = materials.emplace(materialIndex, gltf::readMaterial(model, materialIndex, images, file, content.warnings)).first;
+                    }
+                    MeshInstance instance;
+                    instance.name = node.name.empty() ? place : node.name;
+                    instance.mesh = it->second;
+                    instance.modelToWorld = world;
+                    instance.material = m->second;
+                    content.instances.push_back(std::move(instance));
+                }
+            }
+        }
+        if (node.camera >= 0) {
+            if (static_cast<std::size_t>(node.camera) >= model.cameras.size()) {
+                throw InputError(file, place + ".camera", "camera " + std::to_string(node.camera) + " does not exist");
+            }
+            const tinygltf::Camera& c = model.cameras[static_cast<std::size_t>(node.camera)];
+            GltfCameraInstance instance;
+            instance.cameraIndex = node.camera;
+            instance.name = c.name.empty() ? node.name : c.name;
+            instance.nodeName = node.name;
+            instance.camera = cameraFrom(c, file, indexPlace("cameras", static_cast<std::size_t>(node.camera)));
+            instance.camera.cameraToWorld = rigidPart(world);
+            content.cameras.push_back(std::move(instance));
+        }
+        auto light = node.extensions.find("KHR_lights_punctual");
+        if (light != node.extensions.end()) {
+            const std::string lightPlace = place + ".extensions.KHR_lights_punctual.light";
+            if (!light->second.Has("light") || !light->second.Get("light").IsInt()) {
+                throw InputError(file, lightPlace, "expected the index of a light");
+            }
+            content.lights.push_back(lightFrom(model, light->second.Get("light").Get<int>(), world, file, lightPlace, content.warnings));
+        }
+        for (std::size_t c = node.children.size(); c-- > 0;) {
+            stack.push_back({node.children[c], world, place + ".children[" + std::to_string(c) + "]"});
+        }
+    }
+    return content;
+}
+
+Camera frameBoundingSphere(const std::vector<MeshInstance>& instances, double aspect) {
+    // The sphere around the world-space bounding box of every vertex.
+    Vec3d lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+    Vec3d hi = -lo;
+    bool any = false;
+    for (const MeshInstance& instance : instances) {
+        if (!instance.mesh) continue;
+        for (const ObjectSpaceVertex& v : instance.mesh->vertices) {
+            Vec3d p = transformPoint(instance.modelToWorld, v.position);
+            for (int a = 0; a < 3; ++a) {
+                lo[a] = std::min(lo[a], p[a]);
+                hi[a] = std::max(hi[a], p[a]);
+            }
+            any = true;
+        }
+    }
+    Vec3d centre = any ? (lo + hi) * 0.5 : Vec3d{0, 0, 0};
+    double radius = any ? length(hi - lo) * 0.5 : 1.0;
+    if (!(radius > 0)) radius = 1.0;
+    Camera camera;
+    camera.kind = ProjectionKind::Perspective;
+    camera.yfov = kAutoCameraFovYDegrees * std::numbers::pi / 180.0;
+    // The smaller of the two half-angles decides the distance at which the sphere fits.
+    double halfY = camera.yfov / 2;
+    double halfX = std::atan(std::tan(halfY) * aspect);
+    double distance = radius / std::sin(std::min(halfX, halfY));
+    camera.znear = std::max(distance - radius, distance * 1e-3) * 0.9;
+    camera.zfar = (distance + radius) * 1.1;
+    camera.cameraToWorld = translate(centre + Vec3d{0, 0, distance});
+    return camera;
+}
+
+Scene loadGltfScene(const std::filesystem::path& path, const GltfLoadOptions& options) {
+    const std::string file = path.string();
+    GltfContent content = loadGltfContent(path, options.sceneIndex);
+    Scene scene;
+    scene.sourcePath = file;
+    scene.instances = std::move(content.instances);
+    scene.lights = std::move(content.lights);
+    scene.warnings = std::move(content.warnings);
+    const GltfCameraInstance* chosen = nullptr;
+    if (options.camera) {
+        const std::string& wanted = *options.camera;
+        bool numeric = !wanted.empty() && std::all_of(wanted.begin(), wanted.end(), [](unsigned char c) { return std::isdigit(c); });
+        for (const auto& c : content.cameras) {
+            if (numeric ? std::to_string(c.cameraIndex) == wanted : (c.name == wanted || c.nodeName == wanted)) {
+                chosen = &c;
+                break;
+            }
+        }
+        if (!chosen) {
+            std::string list;
+            for (const auto& c : content.cameras) list += (list.empty() ? "" : ", ") + std::to_string(c.cameraIndex) + (c.name.empty() ? "" : " (" + c.name + ")");
+            throw InputError(file, "--camera", "no camera '" + wanted + "' in the scene (" +
+                                                   (list.empty() ? std::string("it has none") : "it has " + list) + ")");
+        }
+    } else if (!content.cameras.empty()) {
+        chosen = &content.cameras.front();
+    }
+    if (chosen) {
+        scene.camera = chosen->camera;
+        if (scene.camera.aspectRatio) {
+            scene.width = 640;
+            scene.height = std::max(1, static_cast<int>(std::lround(640 / *scene.camera.aspectRatio)));
+        }
+    } else {
+        scene.camera = frameBoundingSphere(scene.instances, static_cast<double>(scene.width) / scene.height);
+    }
+    return scene;
 }
 
 }  // namespace rasterpipe

@@ -39,6 +39,9 @@ struct Scene {
     Vec4f background{0, 0, 0, 1};  // linear light, straight alpha
     int width = 640, height = 480;
     int samples = 1;
+    // Problems a loader could go on after ("FILE: PLACE: PROBLEM"), e.g. a missing glTF
+    // texture; `rasterpipe render` prints them to stderr.
+    std::vector<std::string> warnings;
 };
 
 }  // namespace rasterpipe

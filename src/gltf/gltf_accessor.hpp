@@ -1,0 +1,43 @@
+// Reading glTF 2.0 accessors (§3.6.2 "Accessors", §3.6.2.3 "Sparse accessors",
+// §3.11 "normalized" integer mapping) into doubles, with every bound checked first.
+//
+// Implements: all seven component types (BYTE … FLOAT, the spec's six plus nothing else),
+// normalized integers, interleaved buffer views (byteStride), accessors without a buffer view
+// (zeros), sparse substitution, and the checks that keep every read inside its buffer:
+// accessor and view ranges, strides, alignment, sparse index order and range, non-finite
+// floats, absurd counts.
+// Does not implement: MAT2/MAT3/MAT4 accessors (only skins use them; rasterpipe ignores skins).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace tinygltf {
+class Model;
+}
+
+namespace rasterpipe::gltf {
+
+// More elements than this in one accessor is treated as an absurd count, not as a model:
+// it bounds what an accessor without a buffer view (all zeros) can make us allocate.
+inline constexpr std::size_t kMaxAccessorElements = std::size_t{1} << 26;
+
+struct AccessorValues {
+    int components = 1;             // 1 (SCALAR) … 4 (VEC4)
+    std::size_t count = 0;          // elements
+    int componentType = 0;          // TINYGLTF_COMPONENT_TYPE_*
+    std::vector<double> values;     // count × components, normalized where the accessor says so
+
+    double at(std::size_t element, int component) const { return values[element * components + component]; }
+};
+
+// Reads accessors[index]. `file` and `usedBy` (e.g. "meshes[2].primitives[0].attributes.POSITION")
+// name the place in InputError messages. Throws InputError for anything out of range.
+AccessorValues readAccessor(const tinygltf::Model& model, int index, const std::string& file,
+                            const std::string& usedBy);
+
+// The number of components of a TINYGLTF_TYPE_* (1 … 4; 0 for matrices and unknown types).
+int componentsOfType(int type);
+
+}  // namespace rasterpipe::gltf

@@ -1,0 +1,171 @@
+#include "gltf_images.hpp"
+
+#include <array>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+#include <tiny_gltf.h>
+
+#include <rasterpipe/image/srgb.hpp>
+#include <rasterpipe/raster/fixed_point.hpp>
+
+namespace rasterpipe::gltf {
+
+namespace {
+
+// OpenImageIO picks its reader by the file name's extension; the bytes' signature decides.
+const char* formatNameFor(const unsigned char* bytes, std::size_t size) {
+    if (size >= 8 && std::memcmp(bytes, "\x89PNG\r\n\x1a\n", 8) == 0) return "memory.png";
+    if (size >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF) return "memory.jpg";
+    if (size >= 2 && bytes[0] == 'B' && bytes[1] == 'M') return "memory.bmp";
+    if (size >= 6 && (std::memcmp(bytes, "GIF87a", 6) == 0 || std::memcmp(bytes, "GIF89a", 6) == 0)) return "memory.gif";
+    if (size >= 12 && std::memcmp(bytes, "RIFF", 4) == 0 && std::memcmp(bytes + 8, "WEBP", 4) == 0) return "memory.webp";
+    return nullptr;
+}
+
+}  // namespace
+
+TextureLevel decodeImageBytes(const unsigned char* bytes, std::size_t size, bool srgb) {
+    const char* name = formatNameFor(bytes, size);
+    if (!name) throw std::runtime_error("not a PNG, JPEG, BMP, GIF or WebP image");
+    OIIO::Filesystem::IOMemReader memory(bytes, size);
+    OIIO::ImageSpec config;
+    // PNG stores straight alpha, and so does glTF: keep it unassociated.
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    // With a config, OpenImageIO 2.4 takes the proxy from the config, not from the argument.
+    void* proxy = &memory;
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    auto input = OIIO::ImageInput::open(name, &config, &memory);
+    if (!input) throw std::runtime_error("cannot decode the image: " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = input->spec();
+    if (spec.width < 1 || spec.height < 1 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension ||
+        spec.nchannels < 1 || spec.nchannels > 4) {
+        throw std::runtime_error("unsupported image size or channel count (" + std::to_string(spec.width) + "x" +
+                                 std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) + " channels)");
+    }
+    const int channels = spec.nchannels;
+    std::vector<float> raw(static_cast<std::size_t>(spec.width) * spec.height * channels);
+    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data())) {
+        throw std::runtime_error("cannot decode the image: " + input->geterror());
+    }
+    input->close();
+    TextureLevel level;
+    level.width = spec.width;
+    level.height = spec.height;
+    level.texels.resize(static_cast<std::size_t>(spec.width) * spec.height);
+    auto decode = [srgb](float v) { return srgb ? static_cast<float>(decodeSrgb(v)) : v; };
+    for (std::size_t i = 0; i < level.texels.size(); ++i) {
+        const float* p = &raw[i * channels];
+        Vec4f t;
+        switch (channels) {
+            case 1: t = {decode(p[0]), decode(p[0]), decode(p[0]), 1}; break;  // grey
+            case 2: t = {decode(p[0]), decode(p[0]), decode(p[0]), p[1]}; break;  // grey + alpha
+            case 3: t = {decode(p[0]), decode(p[1]), decode(p[2]), 1}; break;
+            default: t = {decode(p[0]), decode(p[1]), decode(p[2]), p[3]}; break;
+        }
+        level.texels[i] = t;
+    }
+    return level;
+}
+
+void buildMipChain(Texture& texture) {
+    while (!texture.levels.empty()) {
+        const TextureLevel& source = texture.levels.back();
+        if (source.width == 1 && source.height == 1) break;
+        TextureLevel next;
+        next.width = std::max(1, source.width / 2);
+        next.height = std::max(1, source.height / 2);
+        next.texels.resize(static_cast<std::size_t>(next.width) * next.height);
+        for (int j = 0; j < next.height; ++j) {
+            for (int i = 0; i < next.width; ++i) {
+                Vec4f sum{0, 0, 0, 0};
+                int n = 0;
+                for (int dj = 0; dj < 2; ++dj) {
+                    for (int di = 0; di < 2; ++di) {
+                        int x = std::min(2 * i + di, source.width - 1);
+                        int y = std::min(2 * j + dj, source.height - 1);
+                        sum = sum + source.texels[static_cast<std::size_t>(y) * source.width + x];
+                        ++n;
+                    }
+                }
+                next.texels[static_cast<std::size_t>(j) * next.width + i] = sum / static_cast<float>(n);
+            }
+        }
+        texture.levels.push_back(std::move(next));
+    }
+}
+
+void ImageDecoder::install(tinygltf::TinyGLTF& loader) { loader.SetImageLoader(&ImageDecoder::hook, this); }
+
+bool ImageDecoder::hook(tinygltf::Image* image, int imageIndex, std::string*, std::string*, int, int,
+                        const unsigned char* bytes, int size, void* self) {
+    auto* decoder = static_cast<ImageDecoder*>(self);
+    // Buffer-view images are decoded in finish(), after their view is checked: tinygltf hands
+    // over a pointer it computed without checking the view against its buffer.
+    if (image->bufferView >= 0) return true;
+    if (!bytes || size <= 0) {
+        decoder->failures_[imageIndex] = "the image data is empty";
+        return true;
+    }
+    decoder->decode(imageIndex, image->name, bytes, static_cast<std::size_t>(size));
+    // Always true: a texture that cannot be decoded is a warning, not a failed load.
+    return true;
+}
+
+void ImageDecoder::decode(int imageIndex, const std::string& name, const unsigned char* bytes, std::size_t size) {
+    try {
+        auto texture = std::make_shared<Texture>();
+        texture->name = name;
+        // Every texture rasterpipe samples (base colour, emissive) is sRGB-encoded (§3.9.2, §3.9.3).
+        texture->levels.push_back(decodeImageBytes(bytes, size, true));
+        buildMipChain(*texture);
+        textures_[imageIndex] = std::move(texture);
+    } catch (const std::exception& error) {
+        failures_[imageIndex] = error.what();
+    }
+}
+
+void ImageDecoder::finish(const tinygltf::Model& model) {
+    for (std::size_t i = 0; i < model.images.size(); ++i) {
+        const int index = static_cast<int>(i);
+        if (textures_.count(index) || failures_.count(index)) continue;
+        const tinygltf::Image& image = model.images[i];
+        if (image.bufferView >= 0) {
+            // Checked here; an image view that leaves its buffer is an error of the file.
+            if (static_cast<std::size_t>(image.bufferView) >= model.bufferViews.size()) {
+                failures_[index] = "bufferView " + std::to_string(image.bufferView) + " does not exist";
+                continue;
+            }
+            const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(image.bufferView)];
+            if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size()) {
+                failures_[index] = "its buffer view names a buffer that does not exist";
+                continue;
+            }
+            const auto& data = model.buffers[static_cast<std::size_t>(view.buffer)].data;
+            if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset || view.byteLength == 0) {
+                failures_[index] = "its buffer view lies outside its buffer";
+                continue;
+            }
+            decode(index, image.name, data.data() + view.byteOffset, view.byteLength);
+        } else if (!image.uri.empty()) {
+            failures_[index] = "cannot read the image file '" + image.uri + "'";
+        } else {
+            failures_[index] = "the image has no data";
+        }
+    }
+}
+
+std::shared_ptr<const Texture> ImageDecoder::texture(int index) const {
+    auto it = textures_.find(index);
+    return it == textures_.end() ? nullptr : it->second;
+}
+
+std::string ImageDecoder::failure(int index) const {
+    auto it = failures_.find(index);
+    return it == failures_.end() ? std::string("the image does not exist") : it->second;
+}
+
+}  // namespace rasterpipe::gltf

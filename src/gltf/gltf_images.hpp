@@ -1,0 +1,58 @@
+// Decoding glTF images (§3.8.3) through OpenImageIO, from tinygltf's image-loading hook.
+//
+// Implements: the hook (bytes of an embedded data URI, an external file or a buffer view →
+// linear-light RGBA float, sRGB-decoded with the exact transfer function), the mip chain
+// (2×2 box filter in linear light, down to 1×1; an odd size drops its last row or column,
+// as glGenerateMipmap may), and the bookkeeping of images that could not be decoded so that
+// materials fall back as docs/scene-format.md says (warning; the texture counts as absent).
+// Does not implement: KHR_texture_basisu, EXT_texture_webp (their images are reported and
+// ignored), 16-bit precision beyond float.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <rasterpipe/scene/texture.hpp>
+
+namespace tinygltf {
+class Model;
+class TinyGLTF;
+struct Image;
+}
+
+namespace rasterpipe::gltf {
+
+class ImageDecoder {
+public:
+    explicit ImageDecoder(std::string file) : file_(std::move(file)) {}
+
+    // Installs the hook on `loader`; this object must outlive the load.
+    void install(tinygltf::TinyGLTF& loader);
+
+    // After loading: decodes images stored in buffer views (checked against their buffers
+    // here, because tinygltf does not check them) and notes every image that failed.
+    void finish(const tinygltf::Model& model);
+
+    // The decoded texture of images[index], or null with the reason in warnings().
+    std::shared_ptr<const Texture> texture(int index) const;
+    std::string failure(int index) const;
+
+private:
+    static bool hook(tinygltf::Image* image, int imageIndex, std::string* error, std::string* warning, int requestedWidth,
+                     int requestedHeight, const unsigned char* bytes, int size, void* self);
+    void decode(int imageIndex, const std::string& name, const unsigned char* bytes, std::size_t size);
+
+    std::string file_;
+    std::map<int, std::shared_ptr<const Texture>> textures_;
+    std::map<int, std::string> failures_;
+};
+
+// Decodes PNG/JPEG/… bytes into level 0 (sRGB-decoded when `srgb`). Throws std::runtime_error.
+TextureLevel decodeImageBytes(const unsigned char* bytes, std::size_t size, bool srgb);
+
+// Appends levels 1 … n to `texture` from its level 0 (box filter in linear light).
+void buildMipChain(Texture& texture);
+
+}  // namespace rasterpipe::gltf
