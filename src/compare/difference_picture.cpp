@@ -9,6 +9,8 @@
 
 #include <rasterpipe/compare/display_image.hpp>
 
+#include "pixel_access.hpp"
+
 namespace rasterpipe::compare {
 
 namespace {
@@ -32,9 +34,9 @@ OIIO::ImageBuf makeDifferencePicture(const OIIO::ImageBuf& actual, const OIIO::I
     const OIIO::ImageSpec& spec = expected.spec();
     const int width = spec.width, height = spec.height, channels = spec.nchannels;
     const std::size_t pixels = static_cast<std::size_t>(width) * height;
-    std::vector<float> a(pixels * channels), e(pixels * channels);
-    actual.get_pixels(actual.roi(), OIIO::TypeDesc::FLOAT, a.data());
-    expected.get_pixels(expected.roi(), OIIO::TypeDesc::FLOAT, e.data());
+    detail::FloatPixels actualPixels(actual), expectedPixels(expected);
+    const float* a = actualPixels.data();
+    const float* e = expectedPixels.data();
 
     // Largest channel difference per pixel, and over the image (the first worst pixel in
     // scanline order, as ImageBufAlgo::compare reports it).
@@ -51,25 +53,32 @@ OIIO::ImageBuf makeDifferencePicture(const OIIO::ImageBuf& actual, const OIIO::I
         }
     }
 
-    OIIO::ImageBuf scaled(OIIO::ImageSpec(width, height, 1, OIIO::TypeDesc::FLOAT));
-    std::vector<float> t(pixels, 0.0f);
-    if (maxError > 0.0f) {
-        for (std::size_t i = 0; i < pixels; ++i) t[i] = kHeatLow + (kHeatHigh - kHeatLow) * (difference[i] / maxError);
+    // Turbo sampled once at kHeatLevels steps (sRGB-encoded), then looked up per pixel: the
+    // 8-bit picture cannot show finer steps, and it keeps large pictures fast.
+    OIIO::ImageBuf ramp(OIIO::ImageSpec(kHeatLevels, 1, 1, OIIO::TypeDesc::FLOAT));
+    std::vector<float> rampValues(kHeatLevels);
+    for (int i = 0; i < kHeatLevels; ++i) {
+        rampValues[i] = kHeatLow + (kHeatHigh - kHeatLow) * static_cast<float>(i) / static_cast<float>(kHeatLevels - 1);
     }
-    scaled.set_pixels(scaled.roi(), OIIO::TypeDesc::FLOAT, t.data());
-    OIIO::ImageBuf heat = OIIO::ImageBufAlgo::color_map(scaled, 0, "turbo");
-    std::vector<float> heatRGB(pixels * 3);
+    ramp.set_pixels(ramp.roi(), OIIO::TypeDesc::FLOAT, rampValues.data());
+    OIIO::ImageBuf heat = OIIO::ImageBufAlgo::color_map(ramp, 0, "turbo");
+    std::vector<float> heatRGB(static_cast<std::size_t>(kHeatLevels) * 3);
     heat.get_pixels(heat.roi(), OIIO::TypeDesc::FLOAT, heatRGB.data());
+    for (float& v : heatRGB) v = encodeSRGB(v);
 
-    OIIO::ImageBuf context = displayRGB(expected);
-    std::vector<float> out(pixels * 3);
-    context.get_pixels(context.roi(), OIIO::TypeDesc::FLOAT, out.data());
+    OIIO::ImageBuf result = displayRGB(expected);  // then dimmed and painted in place
+    float* out = detail::writablePixels(result);
     for (std::size_t i = 0; i < pixels; ++i) {
         float* p = &out[i * 3];
         float grey = kDimming * std::clamp(kLumaRed * p[0] + kLumaGreen * p[1] + kLumaBlue * p[2], 0.0f, 1.0f);
-        float opacity = 0.0f;
-        if (difference[i] > 0.0f) opacity = difference[i] > thresholds.fail ? 1.0f : kBelowThresholdOpacity;
-        for (int k = 0; k < 3; ++k) p[k] = grey * (1.0f - opacity) + encodeSRGB(heatRGB[i * 3 + k]) * opacity;
+        if (difference[i] <= 0.0f) {
+            p[0] = p[1] = p[2] = grey;
+            continue;
+        }
+        float opacity = difference[i] > thresholds.fail ? 1.0f : kBelowThresholdOpacity;
+        int level = static_cast<int>(std::lround(difference[i] / maxError * static_cast<float>(kHeatLevels - 1)));
+        const float* colour = &heatRGB[static_cast<std::size_t>(std::clamp(level, 0, kHeatLevels - 1)) * 3];
+        for (int k = 0; k < 3; ++k) p[k] = grey * (1.0f - opacity) + colour[k] * opacity;
     }
     if (maxError > 0.0f) {
         // The frame around the worst pixel: the outline of a square, clipped to the picture.
@@ -85,8 +94,6 @@ OIIO::ImageBuf makeDifferencePicture(const OIIO::ImageBuf& actual, const OIIO::I
             }
         }
     }
-    OIIO::ImageBuf result(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT));
-    result.set_pixels(result.roi(), OIIO::TypeDesc::FLOAT, out.data());
     return result;
 }
 

@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "pixel_access.hpp"
+
 namespace rasterpipe::compare {
 
 OIIO::ImageBuf displayRGB(const OIIO::ImageBuf& image) {
@@ -11,11 +13,10 @@ OIIO::ImageBuf displayRGB(const OIIO::ImageBuf& image) {
     for (int c = 0; c < spec.nchannels && colour.size() < 3; ++c) {
         if (c != alpha) colour.push_back(c);
     }
-    std::vector<float> in(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
-    image.get_pixels(image.roi(), OIIO::TypeDesc::FLOAT, in.data());
-
-    OIIO::ImageSpec outSpec(spec.width, spec.height, 3, OIIO::TypeDesc::FLOAT);
-    std::vector<float> out(static_cast<std::size_t>(spec.width) * spec.height * 3);
+    detail::FloatPixels source(image);
+    const float* in = source.data();
+    OIIO::ImageBuf result = detail::makeFloatImage(spec.width, spec.height, 3);
+    float* out = detail::writablePixels(result);
     for (int y = 0; y < spec.height; ++y) {
         for (int x = 0; x < spec.width; ++x) {
             const std::size_t i = static_cast<std::size_t>(y) * spec.width + x;
@@ -34,8 +35,6 @@ OIIO::ImageBuf displayRGB(const OIIO::ImageBuf& image) {
             for (int k = 0; k < 3; ++k) out[i * 3 + k] = rgb[k];
         }
     }
-    OIIO::ImageBuf result(outSpec);
-    result.set_pixels(result.roi(), OIIO::TypeDesc::FLOAT, out.data());
     return result;
 }
 

@@ -1,5 +1,7 @@
 #include <rasterpipe/compare/ssim.hpp>
 
+#include "pixel_access.hpp"
+
 #include <array>
 #include <cassert>
 #include <cmath>
@@ -31,34 +33,57 @@ Window gaussianWindow() {
     return w;
 }
 
-// 'valid' separable filtering: the output is (width-10) x (height-10).
-LuminanceImage filterValid(const LuminanceImage& in, const Window& w) {
-    const int outWidth = in.width - kSSIMWindowSize + 1;
-    const int outHeight = in.height - kSSIMWindowSize + 1;
-    std::vector<double> rows(static_cast<std::size_t>(outWidth) * in.height);
-    for (int y = 0; y < in.height; ++y) {
-        const double* row = &in.values[static_cast<std::size_t>(y) * in.width];
-        for (int x = 0; x < outWidth; ++x) {
-            double s = 0.0;
-            for (int i = 0; i < kSSIMWindowSize; ++i) s += w[i] * row[x + i];
-            rows[static_cast<std::size_t>(y) * outWidth + x] = s;
-        }
-    }
-    LuminanceImage out{outWidth, outHeight, std::vector<double>(static_cast<std::size_t>(outWidth) * outHeight)};
-    for (int y = 0; y < outHeight; ++y) {
-        for (int x = 0; x < outWidth; ++x) {
-            double s = 0.0;
-            for (int i = 0; i < kSSIMWindowSize; ++i) s += w[i] * rows[static_cast<std::size_t>(y + i) * outWidth + x];
-            out.values[static_cast<std::size_t>(y) * outWidth + x] = s;
-        }
-    }
-    return out;
-}
+// The five local moments of eqs. (14)-(16) (weighted means of a, b, a², b², ab), by
+// 'valid' separable filtering, all five in each pass so that each pass reads the images once.
+struct LocalMoments {
+    int width = 0, height = 0;
+    std::vector<double> meanA, meanB, meanAA, meanBB, meanAB;
+};
 
-LuminanceImage product(const LuminanceImage& a, const LuminanceImage& b) {
-    LuminanceImage p{a.width, a.height, std::vector<double>(a.values.size())};
-    for (std::size_t i = 0; i < a.values.size(); ++i) p.values[i] = a.values[i] * b.values[i];
-    return p;
+LocalMoments localMoments(const LuminanceImage& a, const LuminanceImage& b, const Window& w) {
+    const int width = a.width, height = a.height;
+    const int outWidth = width - kSSIMWindowSize + 1;
+    const int outHeight = height - kSSIMWindowSize + 1;
+    const std::size_t rowsSize = static_cast<std::size_t>(outWidth) * height;
+    std::vector<double> hA(rowsSize), hB(rowsSize), hAA(rowsSize), hBB(rowsSize), hAB(rowsSize);
+    for (int y = 0; y < height; ++y) {
+        const double* rowA = &a.values[static_cast<std::size_t>(y) * width];
+        const double* rowB = &b.values[static_cast<std::size_t>(y) * width];
+        for (int x = 0; x < outWidth; ++x) {
+            double sA = 0, sB = 0, sAA = 0, sBB = 0, sAB = 0;
+            for (int i = 0; i < kSSIMWindowSize; ++i) {
+                const double va = rowA[x + i], vb = rowB[x + i], wi = w[i];
+                sA += wi * va;
+                sB += wi * vb;
+                sAA += wi * (va * va);
+                sBB += wi * (vb * vb);
+                sAB += wi * (va * vb);  // products before weights: SSIM(a, b) == SSIM(b, a) and SSIM(a, a) == 1 exactly
+            }
+            const std::size_t at = static_cast<std::size_t>(y) * outWidth + x;
+            hA[at] = sA, hB[at] = sB, hAA[at] = sAA, hBB[at] = sBB, hAB[at] = sAB;
+        }
+    }
+    LocalMoments m;
+    m.width = outWidth;
+    m.height = outHeight;
+    const std::size_t outSize = static_cast<std::size_t>(outWidth) * outHeight;
+    m.meanA.assign(outSize, 0.0), m.meanB.assign(outSize, 0.0), m.meanAA.assign(outSize, 0.0);
+    m.meanBB.assign(outSize, 0.0), m.meanAB.assign(outSize, 0.0);
+    for (int y = 0; y < outHeight; ++y) {
+        const std::size_t outRow = static_cast<std::size_t>(y) * outWidth;
+        for (int i = 0; i < kSSIMWindowSize; ++i) {
+            const double wi = w[i];
+            const std::size_t inRow = static_cast<std::size_t>(y + i) * outWidth;
+            for (int x = 0; x < outWidth; ++x) {
+                m.meanA[outRow + x] += wi * hA[inRow + x];
+                m.meanB[outRow + x] += wi * hB[inRow + x];
+                m.meanAA[outRow + x] += wi * hAA[inRow + x];
+                m.meanBB[outRow + x] += wi * hBB[inRow + x];
+                m.meanAB[outRow + x] += wi * hAB[inRow + x];
+            }
+        }
+    }
+    return m;
 }
 
 }  // namespace
@@ -72,8 +97,8 @@ LuminanceImage luminanceOf(const OIIO::ImageBuf& image) {
     for (int c = 0; c < spec.nchannels && colour.size() < 3; ++c) {
         if (c != alpha) colour.push_back(c);
     }
-    std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
-    image.get_pixels(image.roi(), OIIO::TypeDesc::FLOAT, pixels.data());
+    detail::FloatPixels source(image);
+    const float* pixels = source.data();
     for (int y = 0; y < spec.height; ++y) {
         for (int x = 0; x < spec.width; ++x) {
             const float* pixel = &pixels[(static_cast<std::size_t>(y) * spec.width + x) * spec.nchannels];
@@ -96,19 +121,15 @@ LuminanceImage ssimMap(const LuminanceImage& a, const LuminanceImage& b) {
     const double c1 = (kSSIMK1 * kSSIMDynamicRange) * (kSSIMK1 * kSSIMDynamicRange);
     const double c2 = (kSSIMK2 * kSSIMDynamicRange) * (kSSIMK2 * kSSIMDynamicRange);
     // Local statistics, eqs. (14)-(16): weighted means, variances and covariance.
-    LuminanceImage muA = filterValid(a, w);
-    LuminanceImage muB = filterValid(b, w);
-    LuminanceImage aa = filterValid(product(a, a), w);
-    LuminanceImage bb = filterValid(product(b, b), w);
-    LuminanceImage ab = filterValid(product(a, b), w);
-    LuminanceImage map{muA.width, muA.height, std::vector<double>(muA.values.size())};
+    LocalMoments m = localMoments(a, b, w);
+    LuminanceImage map{m.width, m.height, std::vector<double>(m.meanA.size())};
     for (std::size_t i = 0; i < map.values.size(); ++i) {
-        double ma = muA.values[i], mb = muB.values[i];
-        double varA = aa.values[i] - ma * ma;
-        double varB = bb.values[i] - mb * mb;
-        double cov = ab.values[i] - ma * mb;
+        double ma = m.meanA[i], mb = m.meanB[i];
+        double varA = m.meanAA[i] - ma * ma;
+        double varB = m.meanBB[i] - mb * mb;
+        double cov = m.meanAB[i] - ma * mb;
         // Eq. (13).
-        map.values[i] = ((2.0 * ma * mb + c1) * (2.0 * cov + c2)) / ((ma * ma + mb * mb + c1) * (varA + varB + c2));
+        map.values[i] = ((2.0 * (ma * mb) + c1) * (2.0 * cov + c2)) / ((ma * ma + mb * mb + c1) * (varA + varB + c2));
     }
     return map;
 }

@@ -21,6 +21,7 @@ inline constexpr float kDimming = 0.3f;                // share of the expected 
 inline constexpr float kBelowThresholdOpacity = 0.5f;  // heat opacity for differences under `fail`
 inline constexpr float kHeatLow = 0.15f;   // turbo's blue, not its near-black start
 inline constexpr float kHeatHigh = 0.90f;  // turbo's bright red, not its dark-red end
+inline constexpr int kHeatLevels = 256;    // steps of the colour ramp (an 8-bit picture shows no more)
 inline constexpr int kMarkerMinimumRadius = 3;  // pixels between the worst pixel and its frame
 inline constexpr int kMarkerRadiusDivisor = 32;  // the frame grows with the picture: min(w, h) / 32
 
