@@ -299,12 +299,14 @@ void warnAboutGimbalLock(const Request& request, const std::string& spec) {
         std::vector<double> v = representationValues(request.orientation, representation);
         Vec3d angles{v[0], v[1], v[2]};
         auto report = analyze(representation, angles, kAtGimbalLockDegrees);
-        if (report.atLock)
-            std::cerr << "rasterpipe orient: note: " << representationName(representation)
-                      << " is at gimbal lock for this orientation; only the "
-                      << (report.sumMatters ? "sum" : "difference") << " of its 1st and 3rd angles is defined, and "
-                      << (representation.kind == Kind::Fixed ? "the 3rd angle" : "the 1st angle")
-                      << " is printed as 0\n";
+        if (!report.atLock) continue;
+        bool fixed = representation.kind == Kind::Fixed;
+        std::cerr << "rasterpipe orient: note: " << representationName(representation)
+                  << " is at gimbal lock for this orientation: only the " << (report.sumMatters ? "sum" : "difference")
+                  << " of its 1st and 3rd angles is defined";
+        if ((fixed ? v[2] : v[0]) == 0.0)
+            std::cerr << "; by the lock rule the " << (fixed ? "3rd" : "1st") << " angle is printed as 0";
+        std::cerr << "\n";
     }
 }
 

@@ -172,3 +172,25 @@ TEST(Conversions, RotationMatrixInTransformationMatrixAndFromUnitCoordinateSyste
     EXPECT_TRUE(isRotationMatrix(cycle, 1e-15));
     EXPECT_FALSE(isRotationMatrix(Mat3d::fromRows({1, 0, 0}, {0, 1, 0}, {0, 0, -1}), 1e-6));
 }
+
+TEST(Conversions, FloatInstantiation) {
+    // Float tolerance for matrix elements: 32 ulps of 1 (3.8e-6), as in test_angles.cpp: a
+    // conversion and its inverse are each a few dozen roundings of numbers ≤ 1.
+    constexpr float kFloatTolerance = 32 * std::numeric_limits<float>::epsilon();
+    RandomRotations random;
+    for (int i = 0; i < 1000; ++i) {
+        Mat3f m(quaternionToMatrix(random.quaternion()));
+        EXPECT_LT(maxDifference(quaternionToMatrix(matrixToQuaternion(m)), m), kFloatTolerance);
+        EXPECT_LT(maxDifference(axisAngleToMatrix(matrixToAxisAngle(m)), m), kFloatTolerance);
+        EXPECT_LT(maxDifference(expmapToMatrix(matrixToExpmap(m)), m), kFloatTolerance);
+        EXPECT_LT(maxDifference(fixedAnglesToMatrix(matrixToFixedAngles(m, AxisOrder{2, 1, 0})), m), kFloatTolerance);
+        EXPECT_LT(maxDifference(eulerAnglesToMatrix(matrixToEulerAngles(m, AxisOrder{1, 0, 1})), m), kFloatTolerance);
+        // 180° and tiny angles in float.
+        Vec3f axis(random.unitVector());
+        for (float angle : {std::numbers::pi_v<float>, 1e-6f, 1e-30f}) {
+            Mat3f r = axisAngleToMatrix(AxisAnglef{angle, axis});
+            EXPECT_LT(maxDifference(expmapToMatrix(matrixToExpmap(r)), r), kFloatTolerance) << angle;
+            EXPECT_LT(maxDifference(quaternionToMatrix(matrixToQuaternion(r)), r), kFloatTolerance) << angle;
+        }
+    }
+}

@@ -53,26 +53,57 @@ std::string shellQuote(const std::string& word) {
     return quoted;
 }
 
-// Runs `rasterpipe orient ARGS` with `input` on stdin.
-Result orient(const std::vector<std::string>& args, const std::string& input = "") {
+struct Invocation {
+    std::vector<std::string> args;
+    std::string input;
+};
+
+// Runs `rasterpipe orient ARGS` with `input` on stdin, for every invocation at once (the tool
+// links image libraries that take about a second to load; in parallel that cost is paid once).
+std::vector<Result> orientAll(const std::vector<Invocation>& invocations) {
     static int counter = 0;
-    // Built with += : GCC 12 at -O3 misreports -Wrestrict for "literal" + std::string.
-    std::string base = RASTERPIPE_BINARY_DIR;
-    base += "/orient_cli_test_";
-    base += std::to_string(getpid());
-    base += "_";
-    base += std::to_string(counter++);
-    std::ofstream(base + ".in", std::ios::binary) << input;
-    std::string command = shellQuote(RASTERPIPE_EXECUTABLE) + " orient";
-    for (const std::string& arg : args) command += " " + shellQuote(arg);
-    command += " < " + base + ".in > " + base + ".out 2> " + base + ".err";
-    int status = std::system(command.c_str());
-    Result result;
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = readFile(base + ".out");
-    result.err = readFile(base + ".err");
-    for (const char* suffix : {".in", ".out", ".err"}) std::remove((base + suffix).c_str());
-    return result;
+    std::vector<std::string> bases;
+    std::string script;
+    for (const Invocation& invocation : invocations) {
+        // Built with += : GCC 12 at -O3 misreports -Wrestrict for "literal" + std::string.
+        std::string base = RASTERPIPE_BINARY_DIR;
+        base += "/orient_cli_test_";
+        base += std::to_string(getpid());
+        base += "_";
+        base += std::to_string(counter++);
+        std::ofstream(base + ".in", std::ios::binary) << invocation.input;
+        script += "( ";
+        script += shellQuote(RASTERPIPE_EXECUTABLE);
+        script += " orient";
+        for (const std::string& arg : invocation.args) {
+            script += " ";
+            script += shellQuote(arg);
+        }
+        script += " < " + base;
+        script += ".in > " + base;
+        script += ".out 2> " + base;
+        script += ".err; echo $? > " + base;
+        script += ".rc ) & ";
+        bases.push_back(base);
+    }
+    script += "wait";
+    std::string command = "sh -c " + shellQuote(script);
+    EXPECT_EQ(std::system(command.c_str()), 0);
+    std::vector<Result> results;
+    for (const std::string& base : bases) {
+        Result result;
+        std::string rc = readFile(base + ".rc");
+        result.exitCode = rc.empty() ? -1 : std::stoi(rc);
+        result.out = readFile(base + ".out");
+        result.err = readFile(base + ".err");
+        for (const char* suffix : {".in", ".out", ".err", ".rc"}) std::remove((base + suffix).c_str());
+        results.push_back(result);
+    }
+    return results;
+}
+
+Result orient(const std::vector<std::string>& args, const std::string& input = "") {
+    return orientAll({{args, input}})[0];
 }
 
 std::vector<std::string> lines(const std::string& text) {
@@ -96,14 +127,15 @@ std::string specOf(const std::string& representation, const nlohmann::json& valu
 }  // namespace
 
 TEST(OrientCli, HumanTableAndGimbalLockWarning) {
-    Result r = orient({"fixed-xyz:0,90,0"});
+    std::vector<Result> results = orientAll({{{"fixed-xyz:0,90,0"}, ""}, {{"fixed-xyz:10,20,30", "--to", "quat,euler-zyx"}, ""}});
+    Result r = results[0];
     EXPECT_EQ(r.exitCode, 0) << r.err;
     for (const char* name : {"matrix", "quat", "axis-angle", "expmap", "fixed-xyz", "fixed-zyz", "euler-xyz", "euler-zxz"})
         EXPECT_NE(r.out.find(name), std::string::npos) << name;
     EXPECT_NE(r.err.find("gimbal lock"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("difference"), std::string::npos) << r.err;
     // --to chooses rows; far from lock there is no warning.
-    r = orient({"fixed-xyz:10,20,30", "--to", "quat,euler-zyx"});
+    r = results[1];
     EXPECT_EQ(r.exitCode, 0);
     EXPECT_NE(r.out.find("quat"), std::string::npos);
     EXPECT_NE(r.out.find("euler-zyx"), std::string::npos);
@@ -129,20 +161,25 @@ TEST(OrientCli, JsonMatchesHandComputedValues) {
 }
 
 TEST(OrientCli, BadCommandLinesExitTwo) {
-    Result r = orient({"fixed-abc:1,2,3"});
-    EXPECT_EQ(r.exitCode, 2);
-    EXPECT_EQ(r.err.rfind("rasterpipe orient: fixed-abc:1,2,3: unknown axis order 'abc'", 0), 0u) << r.err;
-    EXPECT_EQ(r.out, "");
-    r = orient({"quat:0,0,0,0"});
-    EXPECT_EQ(r.exitCode, 2);
-    EXPECT_EQ(r.err.rfind("rasterpipe orient: quat:0,0,0,0: ", 0), 0u) << r.err;
-    EXPECT_EQ(orient({"fixed-xyz:1,2,3", "--to", "bogus"}).exitCode, 2);
-    EXPECT_EQ(orient({}).exitCode, 2);
-    EXPECT_EQ(orient({"--frobnicate"}).exitCode, 2);
-    EXPECT_EQ(orient({"fixed-xyz:1,2,3", "quat:1,0,0,0"}).exitCode, 2);
-    EXPECT_EQ(orient({"--batch", "fixed-xyz:1,2,3"}).exitCode, 2);
-    EXPECT_EQ(orient({"--batch", "--json"}).exitCode, 2);
-    EXPECT_EQ(orient({"--help"}).exitCode, 0);
+    std::vector<Result> results = orientAll({
+        {{"fixed-abc:1,2,3"}, ""},
+        {{"quat:0,0,0,0"}, ""},
+        {{"fixed-xyz:1,2,3", "--to", "bogus"}, ""},
+        {{}, ""},
+        {{"--frobnicate"}, ""},
+        {{"fixed-xyz:1,2,3", "quat:1,0,0,0"}, ""},
+        {{"--batch", "fixed-xyz:1,2,3"}, ""},
+        {{"--batch", "--json"}, ""},
+        {{"--help"}, ""},
+    });
+    EXPECT_EQ(results[0].exitCode, 2);
+    EXPECT_EQ(results[0].err.rfind("rasterpipe orient: fixed-abc:1,2,3: unknown axis order 'abc'", 0), 0u) << results[0].err;
+    EXPECT_EQ(results[0].out, "");
+    EXPECT_EQ(results[1].exitCode, 2);
+    EXPECT_EQ(results[1].err.rfind("rasterpipe orient: quat:0,0,0,0: ", 0), 0u) << results[1].err;
+    for (std::size_t i = 2; i < 8; ++i) EXPECT_EQ(results[i].exitCode, 2) << i;
+    EXPECT_EQ(results[8].exitCode, 0);
+    EXPECT_NE(results[8].out.find("--batch"), std::string::npos);
 }
 
 TEST(OrientCli, BatchAnswersEveryLineAndKeepsGoing) {
