@@ -146,6 +146,8 @@ TEST(Conversions, ExponentialMapNearZeroAndPi) {
         // 2π − θ about the same line, so they differ by up to 2|θ − π| ≈ 4e-15.
         Vec3d r = quaternionToExpmap(quaternionFromAxisAngle(axis, kPi));
         EXPECT_NEAR(length(r), kPi, 1e-15);
+        EXPECT_LE(vectorLength(r), kPi);  // the contract: never above π, not even by an ulp
+        EXPECT_LE(vectorLength(quaternionToExpmap(Quaterniond{0, axis})), kPi);
         EXPECT_LT(maxDifference(expmapToMatrix(r), expmapToMatrix(-r)), 4e-15);
         // Beyond π the log comes back on the short side: norm ≤ π.
         Vec3d longWay = axis * (1.5 * kPi);

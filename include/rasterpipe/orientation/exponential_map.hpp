@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <rasterpipe/math/vec.hpp>
@@ -64,7 +65,11 @@ Vec3<T> quaternionToExpmap(const Quaternion<T>& q) {
     } else {
         factor = T(2) * std::atan2(normOfV, c.s) / normOfV;
     }
-    return c.v * factor;
+    Vec3<T> r = c.v * factor;
+    // At θ = π the product can round to a norm one ulp above π; the contract is ‖r‖ ≤ π.
+    constexpr T kPi = std::numbers::pi_v<T>;
+    for (int nudge = 0; nudge < 4 && vectorLength(r) > kPi; ++nudge) r = r * (T(1) - std::numeric_limits<T>::epsilon());
+    return r;
 }
 
 // exp of a pure quaternion [0, w]: [cos ‖w‖, sin ‖w‖ ŵ] (squad's exp; note the half
