@@ -75,7 +75,7 @@ ViewBytes checkedView(const tinygltf::Model& model, int view, const std::string&
                                           std::to_string(model.bufferViews.size()) + ")");
     }
     const tinygltf::BufferView& bv = model.bufferViews[static_cast<std::size_t>(view)];
-    std::string viewPlace = "bufferViews[" + std::to_string(view) + "]";
+    std::string viewPlace = place + ": bufferViews[" + std::to_string(view) + "]";
     if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= model.buffers.size()) {
         throw InputError(file, viewPlace, "buffer " + std::to_string(bv.buffer) + " does not exist");
     }
@@ -126,11 +126,12 @@ AccessorValues readAccessor(const tinygltf::Model& model, int index, const std::
                                            std::to_string(model.accessors.size()) + ")");
     }
     const tinygltf::Accessor& a = model.accessors[static_cast<std::size_t>(index)];
-    const std::string place = "accessors[" + std::to_string(index) + "]";
+    // The place names the user of the accessor too: "meshes[0].primitives[0].attributes.POSITION: accessors[3]".
+    const std::string place = usedBy + ": accessors[" + std::to_string(index) + "]";
     AccessorValues out;
     out.components = componentsOfType(a.type);
     out.componentType = a.componentType;
-    if (out.components == 0) throw InputError(file, place, "matrix accessors are not supported here (" + usedBy + ")");
+    if (out.components == 0) throw InputError(file, place, "matrix accessors are not supported here");
     const int size = componentSize(a.componentType);
     if (size == 0) throw InputError(file, place, "componentType " + std::to_string(a.componentType) + " is not a glTF 2.0 component type");
     if (a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
@@ -211,7 +212,7 @@ AccessorValues readAccessor(const tinygltf::Model& model, int index, const std::
         for (std::size_t i = 0; i < out.values.size(); ++i) {
             if (!std::isfinite(out.values[i])) {
                 throw InputError(file, place, "element " + std::to_string(i / out.components) + " holds " +
-                                                  (std::isnan(out.values[i]) ? "NaN" : "an infinity") + " (" + usedBy + ")");
+                                                  (std::isnan(out.values[i]) ? "NaN" : "an infinity"));
             }
         }
     }
