@@ -127,6 +127,8 @@ std::vector<Representation> parseRepresentationList(std::string_view list) {
     while (true) {
         std::size_t comma = list.find(',', start);
         std::string_view name = list.substr(start, comma == std::string_view::npos ? list.npos : comma - start);
+        while (!name.empty() && name.front() == ' ') name.remove_prefix(1);  // "--to 'quat, matrix'"
+        while (!name.empty() && name.back() == ' ') name.remove_suffix(1);
         addOutput(outputs, parseRepresentation(name));
         if (comma == std::string_view::npos) break;
         start = comma + 1;
