@@ -249,7 +249,8 @@ int runBatch() {
 // ---- single ---------------------------------------------------------------------------
 
 void printTable(const Request& request, const std::string& spec) {
-    constexpr int kNameWidth = 12;
+    constexpr std::size_t kNameWidth = 12;    // "euler-zxz" and friends, plus a gap
+    constexpr std::size_t kNumberWidth = 18;  // %.10g of a negative number with exponent, plus a gap
     std::cout << "orientation " << spec << "\n";
     for (const Representation& representation : request.outputs) {
         std::string name = representationName(representation);
@@ -268,9 +269,13 @@ void printTable(const Request& request, const std::string& spec) {
             row.resize(kNameWidth, ' ');
             for (std::size_t j = i; j < i + perRow; ++j) {
                 std::string number = formatReadable(values[j]);
-                row += std::string(number.size() < 18 ? 18 - number.size() : 1, ' ') + number;
+                row += std::string(number.size() < kNumberWidth ? kNumberWidth - number.size() : 1, ' ');
+                row += number;
             }
-            if (i == 0) row += "   " + unit;
+            if (i == 0) {
+                row += "   ";
+                row += unit;
+            }
             std::cout << row << "\n";
         }
     }

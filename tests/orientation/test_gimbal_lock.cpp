@@ -77,6 +77,12 @@ TEST(GimbalLock, NotesEpsilonExperiment) {
     EXPECT_TRUE(near.nearLock);
     EXPECT_FALSE(near.atLock);
     EXPECT_NEAR(near.degreesFromLock, 3, 1e-9);
+    std::string nearText = describeGimbalLock(near, "fixed-xyz", Vec3d{0, 87, 0});
+    EXPECT_NE(nearText.find("3° from gimbal lock"), std::string::npos) << nearText;
+    // Repeated-axis orders lock at 0° and 180°: euler-zxz (30, 0, 40) is Rz(70).
+    GimbalLockReport<double> zxz = analyzeGimbalLock(EulerAnglesd{{2, 0, 2}, {radians(30.0), 0, radians(40.0)}});
+    EXPECT_TRUE(zxz.atLock);
+    EXPECT_TRUE(zxz.sumMatters);
 }
 
 TEST(GimbalLock, ReportMatchesFiniteDifferencesInEveryOrder) {
