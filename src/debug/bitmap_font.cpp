@@ -74,7 +74,6 @@ constexpr Glyph kGlyphs[] = {
     {'*', {".....", "..#..", "#.#.#", ".###.", "#.#.#", "..#..", "....."}},
     {'!', {"..#..", "..#..", "..#..", "..#..", "..#..", ".....", "..#.."}},
     {'?', {".###.", "#...#", "....#", "...#.", "..#..", ".....", "..#.."}},
-    {'x', {".....", ".....", "#...#", ".#.#.", "..#..", ".#.#.", "#...#"}},  // the "×" of sizes
 };
 
 constexpr const char* kUnknown[kGlyphHeight] = {"#####", "#...#", "#...#", "#...#", "#...#", "#...#", "#####"};
@@ -82,8 +81,8 @@ constexpr const char* kUnknown[kGlyphHeight] = {"#####", "#...#", "#...#", "#...
 }  // namespace
 
 std::array<std::uint8_t, kGlyphHeight> glyphRows(char c) {
-    // Lower case is drawn as upper case, except 'x', which has its own small glyph.
-    if (c != 'x' && std::islower(static_cast<unsigned char>(c))) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    // Lower case is drawn as upper case.
+    if (std::islower(static_cast<unsigned char>(c))) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     const char* const* rows = kUnknown;
     for (const Glyph& g : kGlyphs) {
         if (g.c == c) {

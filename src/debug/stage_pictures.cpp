@@ -278,7 +278,7 @@ StagePicture worldPicture(const Scene& scene, double depth) {
                                "yellow: view frustum (cut at depth " + formatted("%.3g", depth) + ")",
                                "eye at (" + formatted("%.3g", eye.x) + ", " + formatted("%.3g", eye.y) + ", " +
                                    formatted("%.3g", eye.z) + "): small axes",
-                               "axes: x red, y green, z blue; big ones at the origin"});
+                               "axes x red, y green, z blue; big: world origin"});
     (void)worldToEye;
     return picture;
 }
@@ -316,10 +316,10 @@ StagePicture eyePicture(const Scene& scene, double depth) {
     // From the side (+x) and a little above: −z, the viewing direction, runs to the right.
     s.camera = overviewCamera(centre, Vec3d{1.0, 0.45, 0.35}, radius * 2.3, Vec3d{0, 1, 0});
     StagePicture picture{"2-eye.png", renderPicture(s)};
-    drawLegend(picture.image, {"EYE SPACE - the eye at the origin looks down -z",
+    drawLegend(picture.image, {"EYE SPACE - eye at the origin, looking down -z",
                                "yellow: view frustum, near " + formatted("%.3g", scene.camera.znear) + ", shown to " +
                                    formatted("%.3g", depth),
-                               "axes at the eye: x red, y green, z blue (backwards)"});
+                               "eye axes: x red, y green, z blue (backwards)"});
     return picture;
 }
 
@@ -360,10 +360,10 @@ StagePicture ndcPicture(const Scene& scene, const StageRecording& recording) {
     s.instances.push_back(lineInstance("NDC cube", cube));
     s.camera = overviewCamera(Vec3d{0, 0, 0}, Vec3d{1.0, 0.75, 1.6}, 5.2, Vec3d{0, 1, 0});
     StagePicture picture{"3-ndc.png", renderPicture(s)};
-    drawLegend(picture.image, {"CLIP SPACE / NDC: the cube -1..1 in x, y, z (after /w)",
-                               "white: the cube; near face (z = -1) at the front",
+    drawLegend(picture.image, {"CLIP SPACE / NDC CUBE -1..1, after the divide",
+                               "white: the cube, near face (z = -1) in front",
                                "object colours: what clipping kept",
-                               "red: what clipping cut away (in front of the eye)"});
+                               "red: cut away by clipping (in front of the eye)"});
     return picture;
 }
 

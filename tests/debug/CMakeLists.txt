@@ -1,1 +1,78 @@
-# Tests for this area are added by the issue that owns it.
+# The pipeline debugger (docs/debugging.md): the tracer's unit tests, golden traces of a
+# known pixel and a known triangle, golden stage pictures, the gdb pretty-printers.
+rasterpipe_add_unit_test(debug_tests
+  SOURCES test_tracer.cpp
+  LIBS rasterpipe_debug rasterpipe_scene rasterpipe_pipeline)
+
+# json_diff: exact comparison of two JSON files, for the golden traces and stages.json.
+add_executable(json_diff json_diff.cpp)
+target_link_libraries(json_diff PRIVATE nlohmann_json::nlohmann_json rasterpipe_warnings)
+
+set(debug_scene scenes/debug/two-triangles.json)
+set(expected_dir ${CMAKE_CURRENT_SOURCE_DIR}/expected)
+
+# rasterpipe_debug_golden_trace(NAME ARGS...): `rasterpipe trace ARGS --json` must equal
+# tests/debug/expected/NAME.json. The arguments are joined with '|' so that an instance name
+# with spaces stays one word.
+function(rasterpipe_debug_golden_trace name)
+  list(JOIN ARGN "|" joined)
+  add_test(NAME trace.golden.${name}
+    COMMAND ${CMAKE_COMMAND}
+      -DRASTERPIPE=$<TARGET_FILE:rasterpipe> -DJSON_DIFF=$<TARGET_FILE:json_diff>
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR} "-DTRACE_ARGS=${joined}"
+      -DEXPECTED=${expected_dir}/${name}.json -DACTUAL=${CMAKE_CURRENT_BINARY_DIR}/${name}.actual.json
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_golden_trace.cmake)
+  set_tests_properties(trace.golden.${name} PROPERTIES LABELS "cli;golden")
+endfunction()
+
+# Pixel (32, 24): 'back' is drawn, 'front' (clipped by the left plane) overwrites it, 'hidden
+# behind' fails the depth test. Pixel (42, 17): a back-facing triangle is culled there.
+rasterpipe_debug_golden_trace(pixel-32-24 ${debug_scene} --pixel 32,24)
+rasterpipe_debug_golden_trace(pixel-42-17 ${debug_scene} --pixel 42,17)
+rasterpipe_debug_golden_trace(triangle-front ${debug_scene} --triangle "front (cut by the left plane):0:0")
+rasterpipe_debug_golden_trace(triangle-hidden ${debug_scene} --triangle 2:0:0)
+
+# The four stage pictures and stages.json of the debug scene at 320x240.
+add_test(NAME stages.golden.two-triangles
+  COMMAND ${CMAKE_COMMAND}
+    -DRASTERPIPE=$<TARGET_FILE:rasterpipe> -DJSON_DIFF=$<TARGET_FILE:json_diff>
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSCENE=${debug_scene} -DNAME=two-triangles
+    -DOUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/stages-two-triangles
+    -DEXPECTED_JSON=${expected_dir}/stages-two-triangles.json "-DSTAGES_ARGS=--width|320"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_golden_stages.cmake)
+set_tests_properties(stages.golden.two-triangles PROPERTIES LABELS "cli;golden")
+
+# Bad input is exit code 2 with a message naming the option.
+foreach(case
+    "pixel-outside|--pixel|64,0|is outside the 64x48 image"
+    "pixel-malformed|--pixel|3x4|expected X,Y"
+    "no-such-instance|--triangle|cube:0:0|no instance is named 'cube'"
+    "no-such-triangle|--triangle|back:0:5|has 1 triangles"
+    "both-selections|--pixel|1,1|--triangle|0:0:0|give exactly one of")
+  string(REPLACE "|" ";" words "${case}")
+  list(POP_FRONT words case_name)
+  list(POP_BACK words message)
+  add_test(NAME trace.bad_input.${case_name}
+    COMMAND $<TARGET_FILE:rasterpipe> trace ${debug_scene} ${words}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(trace.bad_input.${case_name} PROPERTIES LABELS cli WILL_FAIL FALSE
+    PASS_REGULAR_EXPRESSION "rasterpipe trace: .*${message}")
+endforeach()
+add_test(NAME stages.bad_input.missing-directory
+  COMMAND $<TARGET_FILE:rasterpipe> stages ${debug_scene} -o ${CMAKE_CURRENT_BINARY_DIR}/does-not-exist
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(stages.bad_input.missing-directory PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "the output directory does not exist")
+
+# The gdb pretty-printers, on a program built without optimisation and with debug info
+# (its own copy of the clipping stage, so that the stage's locals are visible).
+add_executable(gdb_subject gdb_subject.cpp
+  ${PROJECT_SOURCE_DIR}/src/pipeline/clip_to_frustum.cpp
+  ${PROJECT_SOURCE_DIR}/src/pipeline/eye_to_clip.cpp)
+target_link_libraries(gdb_subject PRIVATE rasterpipe_math rasterpipe_warnings)
+target_include_directories(gdb_subject PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_compile_options(gdb_subject PRIVATE -O0 -g)
+add_test(NAME debug.gdb_pretty_printers
+  COMMAND ${CMAKE_COMMAND} -DGDB_SUBJECT=$<TARGET_FILE:gdb_subject> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_gdb_test.cmake)
+set_tests_properties(debug.gdb_pretty_printers PROPERTIES LABELS unit SKIP_REGULAR_EXPRESSION "SKIPPED:")

@@ -1,0 +1,48 @@
+# ctest driver of the stage-picture golden test: runs `rasterpipe stages SCENE -o DIR ARGS`
+# and compares every picture with tests/golden/stages-<scene>-<picture>.png using
+# `rasterpipe compare` (exact 8-bit match, idiff's defaults: the renderer is deterministic),
+# and stages.json with the committed one using json_diff.
+# -DUPDATE=ON rewrites the references instead (tests/debug/update-expected).
+foreach(v RASTERPIPE JSON_DIFF SOURCE_DIR SCENE NAME OUTPUT_DIR EXPECTED_JSON STAGES_ARGS)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "run_golden_stages.cmake: ${v} is not set")
+  endif()
+endforeach()
+string(REPLACE "|" ";" args "${STAGES_ARGS}")
+file(REMOVE_RECURSE ${OUTPUT_DIR})
+file(MAKE_DIRECTORY ${OUTPUT_DIR})
+execute_process(COMMAND ${RASTERPIPE} stages ${SCENE} -o ${OUTPUT_DIR} ${args} -q
+  WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "rasterpipe stages failed (exit ${rc}): ${err}")
+endif()
+set(failures "")
+foreach(picture 1-world 2-eye 3-ndc 4-screen)
+  set(expected ${SOURCE_DIR}/tests/golden/stages-${NAME}-${picture}.png)
+  if(UPDATE)
+    file(COPY_FILE ${OUTPUT_DIR}/${picture}.png ${expected})
+    continue()
+  endif()
+  if(NOT EXISTS ${expected})
+    string(APPEND failures "no reference ${expected}\n")
+    continue()
+  endif()
+  execute_process(COMMAND ${RASTERPIPE} compare ${OUTPUT_DIR}/${picture}.png ${expected}
+      --diff ${OUTPUT_DIR}/${picture}.diff.png
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    string(APPEND failures "${picture}: ${out}${err}  difference picture: ${OUTPUT_DIR}/${picture}.diff.png\n")
+  endif()
+endforeach()
+if(UPDATE)
+  file(COPY_FILE ${OUTPUT_DIR}/stages.json ${EXPECTED_JSON})
+  message(STATUS "updated the stage references of ${NAME}")
+  return()
+endif()
+execute_process(COMMAND ${JSON_DIFF} ${OUTPUT_DIR}/stages.json ${EXPECTED_JSON} RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0)
+  string(APPEND failures "stages.json: ${out}")
+endif()
+if(failures)
+  message(FATAL_ERROR "stage pictures of ${SCENE} differ:\n${failures}")
+endif()
