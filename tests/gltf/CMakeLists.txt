@@ -37,3 +37,53 @@ rasterpipe_add_golden_test(NAME gltf_sampler_filters_large SCENE scenes/gltf/sam
   RENDER_ARGS --width 320 --height 240 --samples 1)
 rasterpipe_add_golden_test(NAME gltf_large_world_float SCENE scenes/gltf/large_world_far.gltf
   RENDER_ARGS ${gltf_small} --precision float)
+
+# The differential test against Mesa's llvmpipe (tests/gltf/gl_reference/): built when the
+# EGL and OpenGL ES 3 development files are found (Debian: libegl-dev, libgles-dev, with
+# Mesa's libegl-mesa0 and libgl1-mesa-dri at run time); otherwise one test says it is skipped.
+#
+# Not in the list: sampler_filters.gltf agrees on 99.77 % of pixels only (measured): its
+# LINEAR-minified 1-texel checker without mipmaps differs by up to 4/255 in dark texels,
+# where llvmpipe's bilinear weights (quantized to 1/256, which GL allows) and rasterpipe's
+# float weights part; lit scenes (hierarchy, lights, large_world_*) are not unlit.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(RASTERPIPE_GLES QUIET IMPORTED_TARGET egl glesv2)
+endif()
+set(gltf_differential_scenes
+  "unlit;unlit.gltf;"
+  "texture_transform;texture_transform.gltf;"
+  "sampler_wrap;sampler_wrap.gltf;"
+  "component_types;component_types.gltf;"
+  "sparse;sparse.gltf;"
+  "alpha_modes;alpha_modes.gltf;"
+  "camera_perspective;cameras.gltf;perspective"
+  "camera_orthographic;cameras.gltf;orthographic"
+  "camera_infinite;cameras.gltf;infinite")
+if(RASTERPIPE_GLES_FOUND)
+  add_executable(gl_reference gl_reference/gl_reference.cpp)
+  target_link_libraries(gl_reference PRIVATE rasterpipe_gltf rasterpipe_image PkgConfig::RASTERPIPE_GLES rasterpipe_warnings)
+  file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/llvmpipe)
+  set(index 0)
+  list(LENGTH gltf_differential_scenes n)
+  while(index LESS n)
+    list(SUBLIST gltf_differential_scenes ${index} 3 triple)
+    list(GET triple 0 name)
+    list(GET triple 1 file)
+    list(GET triple 2 camera)
+    set(camera_define)
+    if(NOT camera STREQUAL "")
+      set(camera_define -DCAMERA=${camera})
+    endif()
+    add_test(NAME gltf.llvmpipe.${name}
+      COMMAND ${CMAKE_COMMAND} -DRASTERPIPE=$<TARGET_FILE:rasterpipe> -DGL_REFERENCE=$<TARGET_FILE:gl_reference>
+              -DSCENE=${PROJECT_SOURCE_DIR}/scenes/gltf/${file} -DOUTPUT=${PROJECT_BINARY_DIR}/llvmpipe/${name}
+              ${camera_define} -P ${CMAKE_CURRENT_SOURCE_DIR}/gl_reference/differential-test.cmake)
+    set_tests_properties(gltf.llvmpipe.${name} PROPERTIES LABELS "differential")
+    math(EXPR index "${index} + 3")
+  endwhile()
+else()
+  add_test(NAME gltf.llvmpipe.skipped
+    COMMAND sh -c "echo 'skipped: EGL and OpenGL ES 3 development files (libegl-dev, libgles-dev) not found, so the llvmpipe differential test is not built'; exit 77")
+  set_tests_properties(gltf.llvmpipe.skipped PROPERTIES SKIP_RETURN_CODE 77 LABELS "differential")
+endif()
