@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(RASTERPIPE_BUILD_TESTS "Build the unit and golden-image tests" ON)
 option(RASTERPIPE_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
 option(RASTERPIPE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
+option(RASTERPIPE_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
 # Every dependency comes from a Debian 12 package; nothing is vendored or downloaded.
 find_package(OpenImageIO REQUIRED)
@@ -37,6 +38,12 @@ add_library(rasterpipe_math INTERFACE)
 target_include_directories(rasterpipe_math INTERFACE ${PROJECT_SOURCE_DIR}/include)
 target_compile_features(rasterpipe_math INTERFACE cxx_std_20)
 
+if(RASTERPIPE_BUILD_FUZZERS)
+  # Instrument every library for coverage-guided fuzzing, not just the fuzz targets.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(src)
 
 if(RASTERPIPE_BUILD_TESTS)
@@ -46,3 +53,4 @@ endif()
 if(RASTERPIPE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+add_subdirectory(fuzz)

@@ -29,6 +29,12 @@ nlohmann::json JsonReader::parseDocument(const std::string& text, const std::str
         std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
         throw InputError(file, "line " + std::to_string(line) + ", column " + std::to_string(column),
                          "invalid JSON: " + detail);
+    } catch (const nlohmann::json::exception& error) {
+        // Not a syntax error but a value JSON cannot hold here, e.g. a number overflow
+        // (1e999); nlohmann gives no position for these.
+        std::string what = error.what();
+        auto bracket = what.find("] ");
+        throw InputError(file, "", "invalid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
     }
 }
 
