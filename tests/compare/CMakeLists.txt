@@ -20,3 +20,13 @@ target_compile_definitions(compare_report_in_chromium PRIVATE
 add_dependencies(compare_report_in_chromium rasterpipe)
 add_test(NAME compare.report_in_chromium COMMAND compare_report_in_chromium)
 set_tests_properties(compare.report_in_chromium PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The golden-test workflow (tools/golden/golden-test.cmake, tools/update-golden) end to end,
+# with a stand-in renderer.
+add_executable(compare_golden_harness golden_harness.cpp)
+target_link_libraries(compare_golden_harness PRIVATE OpenImageIO::OpenImageIO rasterpipe_warnings)
+target_compile_definitions(compare_golden_harness PRIVATE RASTERPIPE_CLI="$<TARGET_FILE:rasterpipe>"
+  RASTERPIPE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../.." RASTERPIPE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(compare_golden_harness rasterpipe)
+add_test(NAME compare.golden_harness COMMAND compare_golden_harness)
+set_tests_properties(compare.golden_harness PROPERTIES LABELS cli TIMEOUT 300)
