@@ -3,8 +3,10 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
+#include <rasterpipe/gltf/gltf_scene.hpp>
 #include <rasterpipe/image/color.hpp>
 #include <rasterpipe/io/input_error.hpp>
 #include <rasterpipe/math/angles.hpp>
@@ -22,11 +24,27 @@ namespace {
 // Mirroring through the x–y plane turns a left-handed scene into its right-handed twin.
 const Mat4d kMirrorZ = scale(Vec3d{1, 1, -1});
 
-Mat3d readOrientation(const JsonReader& node) {
+// The rotation whose −z axis points from `position` to the target and whose +y is as close
+// to `up` as it can be: the camera convention (look down −z), used for objects too.
+Mat3d readLookAt(const JsonReader& node, Vec3d position) {
+    node.rejectUnknownKeys({"target", "up"});
+    Vec3d target = node.child("target").vec3();
+    Vec3d up = node.has("up") ? node.child("up").vec3() : Vec3d{0, 1, 0};
+    if (length(target - position) == 0) node.child("target").fail("the target is the position itself");
+    if (length(up) == 0 || length(cross(normalize(target - position), normalize(up))) < 1e-9) {
+        (node.has("up") ? node.child("up") : node).fail("\"up\" must not be zero or parallel to the viewing direction");
+    }
+    return lookAtCameraToWorld(position, target, up).upperLeft3x3();
+}
+
+// {"REPR": [numbers]} in any representation of orientation/spec.hpp, or
+// {"look-at": {"target": [x, y, z], "up": [x, y, z]}} seen from `position`.
+Mat3d readOrientation(const JsonReader& node, Vec3d position = {0, 0, 0}) {
     node.requireObject();
     if (node.value().size() != 1) node.fail("expected exactly one representation, e.g. {\"euler-xyz\": [0, 90, 0]}");
     std::string key = node.value().begin().key();
     JsonReader values = node.child(key);
+    if (key == "look-at") return readLookAt(values, position);
     try {
         return orientationMatrixFromValues(key, values.numbers());
     } catch (const InputError& error) {
@@ -49,7 +67,10 @@ Mat4d readTransform(const JsonReader& node) {
     }
     Mat4d t = Mat4d::identity(), rotation = Mat4d::identity(), s = Mat4d::identity();
     if (node.has("translate")) t = translate(node.child("translate").vec3());
-    if (node.has("orientation")) rotation = Mat4d::fromMat3(readOrientation(node.child("orientation")));
+    if (node.has("orientation")) {
+        Vec3d position = node.has("translate") ? node.child("translate").vec3() : Vec3d{0, 0, 0};
+        rotation = Mat4d::fromMat3(readOrientation(node.child("orientation"), position));
+    }
     if (node.has("scale")) {
         JsonReader sc = node.child("scale");
         Vec3d factors = sc.value().is_number() ? Vec3d{sc.number(), sc.number(), sc.number()} : sc.vec3();
@@ -68,7 +89,7 @@ Camera readCamera(const JsonReader& node, double aspect, bool leftHanded) {
     Vec3d mirror = leftHanded ? Vec3d{1, 1, -1} : Vec3d{1, 1, 1};
     auto m = [&](Vec3d v) { return Vec3d{v.x * mirror.x, v.y * mirror.y, v.z * mirror.z}; };
     if (node.has("orientation")) {
-        Mat4d c = translate(position) * Mat4d::fromMat3(readOrientation(node.child("orientation")));
+        Mat4d c = translate(position) * Mat4d::fromMat3(readOrientation(node.child("orientation"), position));
         camera.cameraToWorld = leftHanded ? kMirrorZ * c * kMirrorZ : c;
     } else {
         Vec3d target = node.has("look_at") ? node.child("look_at").vec3() : Vec3d{0, 0, 0};
@@ -163,9 +184,31 @@ std::shared_ptr<const ObjectSpaceMesh> readPrimitive(const JsonReader& object, c
     object.child("primitive").fail("expected \"cube\", \"sphere\", \"plane\" or \"triangle\", got \"" + kind + "\"");
 }
 
-MeshInstance readObject(const JsonReader& node, bool leftHanded) {
+// Lengths: the scene's "units" say what one scene unit is; glTF models are in metres (glTF
+// 2.0 §3.4) and are scaled into scene units when included; an object's "units" override.
+struct Unit {
+    const char* name;
+    const char* symbol;
+    double metres;
+};
+constexpr Unit kUnits[] = {
+    {"meters", "m", 1.0},          {"centimeters", "cm", 0.01},  {"millimeters", "mm", 0.001},
+    {"kilometers", "km", 1000.0},  {"inches", "in", 0.0254},     {"feet", "ft", 0.3048},
+    {"yards", "yd", 0.9144},       {"miles", "mi", 1609.344},
+};
+
+double metresPer(const JsonReader& node) {
+    std::string name = node.string();
+    for (const Unit& u : kUnits)
+        if (name == u.name || name == u.symbol) return u.metres;
+    std::string list;
+    for (const Unit& u : kUnits) list += (list.empty() ? "" : ", ") + std::string(u.name) + " (" + u.symbol + ")";
+    node.fail("unknown unit \"" + name + "\" (expected one of " + list + ")");
+}
+
+MeshInstance readPrimitiveObject(const JsonReader& node, bool leftHanded, double sceneUnit) {
     node.rejectUnknownKeys({"name", "primitive", "transform", "color", "shading", "double_sided", "segments", "rings",
-                            "subdivisions", "vertices", "vertex_colors"});
+                            "subdivisions", "vertices", "vertex_colors", "units"});
     MeshInstance instance;
     std::string kind = node.child("primitive").string();
     instance.name = node.has("name") ? node.child("name").string() : kind;
@@ -176,6 +219,7 @@ MeshInstance readObject(const JsonReader& node, bool leftHanded) {
     for (const char* key : {"vertices", "vertex_colors"})
         if (node.has(key) && kind != "triangle") node.child(key).fail("only a triangle has this key");
     Mat4d model = node.has("transform") ? readTransform(node.child("transform")) : Mat4d::identity();
+    if (node.has("units")) model = model * scale(Vec3d{1, 1, 1} * metresPer(node.child("units")) / sceneUnit);
     // Left-handed: world = S · M · object, whose negative determinant also reverses the
     // winding (front faces clockwise in left-handed coordinates, as in Direct3D).
     instance.modelToWorld = leftHanded ? kMirrorZ * model : model;
@@ -195,6 +239,44 @@ MeshInstance readObject(const JsonReader& node, bool leftHanded) {
     }
     if (node.has("double_sided")) material.doubleSided = node.child("double_sided").boolean();
     return instance;
+}
+
+
+// {"gltf": "model.glb", "scene": N, "units": "meters", "transform": {...}}: every mesh of
+// the glTF scene, placed by the object's transform. In a left-handed scene the model, which
+// is right-handed, is first mirrored into left-handed coordinates (world = S·T·S·U·glTF),
+// so it looks as authored and only its placement follows the scene's handedness.
+void readGltfObject(const JsonReader& node, bool leftHanded, double sceneUnit, const std::string& sceneFile,
+                    Scene& scene) {
+    node.rejectUnknownKeys({"name", "gltf", "scene", "units", "transform"});
+    JsonReader file = node.child("gltf");
+    std::filesystem::path path = file.string();
+    if (path.is_relative()) path = std::filesystem::path(sceneFile).parent_path() / path;
+    std::optional<int> sceneIndex;
+    if (node.has("scene")) sceneIndex = node.child("scene").integerInRange(0, 1 << 30);
+    GltfContent content;
+    try {
+        content = loadGltfContent(path, sceneIndex);
+    } catch (const InputError& error) {
+        // Name both places: the JSON key that included the file and the element inside it.
+        file.fail(error.what());
+    }
+    double modelUnit = node.has("units") ? metresPer(node.child("units")) : 1.0;  // glTF: metres
+    Mat4d place = node.has("transform") ? readTransform(node.child("transform")) : Mat4d::identity();
+    Mat4d toScene = place * scale(Vec3d{1, 1, 1} * (modelUnit / sceneUnit));
+    if (leftHanded) toScene = kMirrorZ * place * kMirrorZ * scale(Vec3d{1, 1, 1} * (modelUnit / sceneUnit));
+    std::string name = node.has("name") ? node.child("name").string() : file.string();
+    for (MeshInstance& instance : content.instances) {
+        instance.modelToWorld = toScene * instance.modelToWorld;
+        instance.name = name + "/" + instance.name;
+        scene.instances.push_back(std::move(instance));
+    }
+    for (Light& light : content.lights) {
+        light.position = transformPoint(toScene, light.position);
+        light.direction = normalize(transformDirection(toScene, light.direction));
+        scene.lights.push_back(light);
+    }
+    for (std::string& warning : content.warnings) scene.warnings.push_back(std::move(warning));
 }
 
 }  // namespace
@@ -217,7 +299,7 @@ Scene parseJsonScene(const std::string& text, const std::string& fileName) {
     nlohmann::json document = JsonReader::parseDocument(text, fileName);
     JsonReader root(document, fileName, "");
     root.requireObject();
-    root.rejectUnknownKeys({"$schema", "format", "image", "background", "handedness", "camera", "lights", "objects"});
+    root.rejectUnknownKeys({"$schema", "format", "image", "background", "handedness", "units", "camera", "lights", "objects"});
     if (root.has("format") && root.child("format").string() != "rasterpipe-scene-1") {
         root.child("format").fail("expected \"rasterpipe-scene-1\"");
     }
@@ -241,6 +323,7 @@ Scene parseJsonScene(const std::string& text, const std::string& fileName) {
         if (h != "left" && h != "right") root.child("handedness").fail("expected \"left\" or \"right\", got \"" + h + "\"");
         leftHanded = h == "left";
     }
+    const double sceneUnit = root.has("units") ? metresPer(root.child("units")) : 1.0;
     double aspect = static_cast<double>(scene.width) / scene.height;
     scene.camera = root.has("camera") ? readCamera(root.child("camera"), aspect, leftHanded)
                                       : readCamera(JsonReader(nlohmann::json::object(), fileName, "camera"), aspect, false);
@@ -250,7 +333,16 @@ Scene parseJsonScene(const std::string& text, const std::string& fileName) {
     }
     if (root.has("objects")) {
         JsonReader objects = root.child("objects");
-        for (std::size_t i = 0; i < objects.arraySize(); ++i) scene.instances.push_back(readObject(objects.element(i), leftHanded));
+        for (std::size_t i = 0; i < objects.arraySize(); ++i) {
+            JsonReader object = objects.element(i);
+            object.requireObject();
+            if (object.has("gltf")) {
+                if (object.has("primitive")) object.fail("give either \"primitive\" or \"gltf\", not both");
+                readGltfObject(object, leftHanded, sceneUnit, fileName, scene);
+            } else {
+                scene.instances.push_back(readPrimitiveObject(object, leftHanded, sceneUnit));
+            }
+        }
     }
     return scene;
 }

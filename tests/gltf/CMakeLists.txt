@@ -1,8 +1,8 @@
 # glTF 2.0 loading, bad input, large-world precision, golden images of every feature, and the
 # differential test against Mesa's llvmpipe (gl_reference/, built when EGL and GLES are found).
 rasterpipe_add_unit_test(gltf_tests
-  SOURCES test_gltf_loader.cpp test_gltf_errors.cpp test_large_world.cpp
-  LIBS rasterpipe_gltf rasterpipe_pipeline rasterpipe_image)
+  SOURCES test_gltf_loader.cpp test_gltf_errors.cpp test_large_world.cpp test_json_scene_format.cpp
+  LIBS rasterpipe_gltf rasterpipe_scene rasterpipe_pipeline rasterpipe_image)
 
 # One golden test per feature; 160×120, one sample: pixel-centre sampling, no coverage sums,
 # so every test is an exact match (the defaults).
@@ -35,6 +35,8 @@ rasterpipe_add_golden_test(NAME gltf_camera_infinite SCENE scenes/gltf/cameras.g
   RENDER_ARGS ${gltf_small} --camera 2)
 rasterpipe_add_golden_test(NAME gltf_sampler_filters_large SCENE scenes/gltf/sampler_filters.gltf
   RENDER_ARGS --width 320 --height 240 --samples 1)
+rasterpipe_add_golden_test(NAME json_gltf_include SCENE scenes/json/gltf_include.json)
+rasterpipe_add_golden_test(NAME json_handedness_left SCENE scenes/json/handedness_left.json)
 rasterpipe_add_golden_test(NAME gltf_large_world_float SCENE scenes/gltf/large_world_far.gltf
   RENDER_ARGS ${gltf_small} --precision float)
 
