@@ -27,7 +27,7 @@ def _num(value):
     """A scalar as a short decimal: floats with up to 9 significant digits."""
     code = value.type.strip_typedefs().code
     if code == gdb.TYPE_CODE_FLT:
-        return "%.9g" % float(value)
+        return "%.9g" % (float(value) + 0.0)  # + 0.0: −0 prints as 0
     if code == gdb.TYPE_CODE_BOOL:
         return "true" if bool(value) else "false"
     return str(int(value))
@@ -297,8 +297,29 @@ class TracedSamplePrinter:
         return text
 
 
+class StdArrayPrinter:
+    """std::array<T, N> as its elements (libstdc++ has no printer for it; without this one
+    every array member of a stage struct prints as {_M_elems = {...}})."""
+
+    def __init__(self, val):
+        self.val = val
+
+    def to_string(self):
+        return None
+
+    def display_hint(self):
+        return "array"
+
+    def children(self):
+        elems = self.val["_M_elems"]
+        low, high = elems.type.strip_typedefs().range()
+        for i in range(low, high + 1):
+            yield ("[%d]" % i, elems[i])
+
+
 def build_pretty_printer():
     pp = gdb.printing.RegexpCollectionPrettyPrinter("rasterpipe")
+    pp.add_printer("std::array", r"^std::array<.*>$", StdArrayPrinter)
     pp.add_printer("Vec2", r"^rasterpipe::Vec2<.*>$", Vec2Printer)
     pp.add_printer("Vec3", r"^rasterpipe::Vec3<.*>$", Vec3Printer)
     pp.add_printer("Vec4", r"^rasterpipe::Vec4<.*>$", Vec4Printer)
