@@ -53,6 +53,12 @@ void requireComparable(const OIIO::ImageBuf& actual, const std::string& actualNa
         throw InputError("", "", "the images differ in size: " + actualName + " is " + describeSize(a) + ", " +
                                      expectedName + " is " + describeSize(e));
     }
+    if (a.x != e.x || a.y != e.y || a.z != e.z) {
+        // (OpenImageIO would compare the union of the two data windows, padding with zeros.)
+        throw InputError("", "", "the images differ in data window origin: " + actualName + " starts at (" +
+                                     std::to_string(a.x) + ", " + std::to_string(a.y) + "), " + expectedName +
+                                     " at (" + std::to_string(e.x) + ", " + std::to_string(e.y) + ")");
+    }
     if (a.nchannels != e.nchannels) {
         throw InputError("", "", "the images differ in channel count: " + actualName + " has " +
                                      describeChannels(a) + ", " + expectedName + " has " + describeChannels(e));

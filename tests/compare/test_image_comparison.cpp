@@ -124,6 +124,14 @@ TEST(ImageComparison, ChannelMismatchSaysWhichChannels) {
               "the images differ in channel count: out.png has 4 channels (R,G,B,A), ref.png has 3 channels (R,G,B)");
 }
 
+TEST(ImageComparison, OriginMismatchIsAnInputError) {
+    OIIO::ImageBuf a = makeImage(8, 8, 3, [](int, int, int) { return 0.0f; });
+    OIIO::ImageBuf b = makeImage(8, 8, 3, [](int, int, int) { return 0.0f; });
+    b.set_origin(2, 0);
+    EXPECT_EQ(messageOf([&] { requireComparable(a, "out.exr", b, "ref.exr"); }),
+              "the images differ in data window origin: out.exr starts at (0, 0), ref.exr at (2, 0)");
+}
+
 TEST(ImageComparison, UnreadableFilesAreInputErrors) {
     std::filesystem::path dir = testing::scratchDirectory("Unreadable");
     EXPECT_EQ(messageOf([&] { readImageForComparison(dir / "none.png"); }), (dir / "none.png").string() + ": no such file");
