@@ -89,3 +89,27 @@ else()
     COMMAND sh -c "echo 'skipped: EGL and OpenGL ES 3 development files (libegl-dev, libgles-dev) not found, so the llvmpipe differential test is not built'; exit 77")
   set_tests_properties(gltf.llvmpipe.skipped PROPERTIES SKIP_RETURN_CODE 77 LABELS "differential")
 endif()
+
+# docs/scene.schema.json against the loader: every scene the project ships is valid, and
+# scenes the loader rejects are invalid (tools/check-scene-schema, standard-library Python).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_FOUND)
+  file(GLOB gltf_valid_scenes ${PROJECT_SOURCE_DIR}/scenes/*.json ${PROJECT_SOURCE_DIR}/scenes/json/*.json)
+  file(GLOB gltf_invalid_scenes ${CMAKE_CURRENT_SOURCE_DIR}/invalid_scenes/*.json)
+  add_test(NAME gltf.scene_schema.valid
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check-scene-schema
+            ${PROJECT_SOURCE_DIR}/docs/scene.schema.json ${gltf_valid_scenes})
+  add_test(NAME gltf.scene_schema.invalid
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check-scene-schema --invalid
+            ${PROJECT_SOURCE_DIR}/docs/scene.schema.json ${gltf_invalid_scenes})
+  set_tests_properties(gltf.scene_schema.valid gltf.scene_schema.invalid PROPERTIES LABELS cli)
+endif()
+# The loader rejects the same scenes, with exit code 2 and nothing written.
+file(GLOB gltf_bad_inputs ${PROJECT_SOURCE_DIR}/scenes/gltf/bad/* ${CMAKE_CURRENT_SOURCE_DIR}/invalid_scenes/*.json)
+foreach(bad IN LISTS gltf_bad_inputs)
+  get_filename_component(bad_name ${bad} NAME)
+  add_test(NAME gltf.exit_code_2.${bad_name}
+    COMMAND sh -c "out=\"$2/gltf-bad-$3.png\"; rm -f \"$out\"; \"$0\" render \"$1\" -o \"$out\"; rc=$?; [ $rc -eq 2 ] && [ ! -e \"$out\" ] || { echo \"expected exit code 2 and no output, got $rc\"; exit 1; }"
+            $<TARGET_FILE:rasterpipe> ${bad} ${PROJECT_BINARY_DIR} ${bad_name})
+  set_tests_properties(gltf.exit_code_2.${bad_name} PROPERTIES LABELS cli)
+endforeach()
