@@ -2,6 +2,7 @@
 // with idiff's thresholds (docs/compare.md). Exit codes follow diff(1) and cmp(1): 0 the
 // images pass (or only warn), 1 they fail, 2 trouble (bad option, unreadable file, different
 // sizes or channel counts).
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <optional>
