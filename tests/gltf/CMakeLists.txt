@@ -35,6 +35,8 @@ rasterpipe_add_golden_test(NAME gltf_camera_infinite SCENE scenes/gltf/cameras.g
   RENDER_ARGS ${gltf_small} --camera 2)
 rasterpipe_add_golden_test(NAME gltf_sampler_filters_large SCENE scenes/gltf/sampler_filters.gltf
   RENDER_ARGS --width 320 --height 240 --samples 1)
+rasterpipe_add_golden_test(NAME gltf_blender_like SCENE scenes/gltf/blender_like.glb RENDER_ARGS ${gltf_small})
+rasterpipe_add_golden_test(NAME gltf_auto_camera SCENE scenes/gltf/blender_like.glb RENDER_ARGS ${gltf_small} --scene 1)
 rasterpipe_add_golden_test(NAME json_gltf_include SCENE scenes/json/gltf_include.json)
 rasterpipe_add_golden_test(NAME json_handedness_left SCENE scenes/json/handedness_left.json)
 rasterpipe_add_golden_test(NAME gltf_large_world_float SCENE scenes/gltf/large_world_far.gltf

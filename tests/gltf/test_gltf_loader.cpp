@@ -204,6 +204,32 @@ TEST(GltfLoader, MissingTextureWarnsAndFallsBackToNoTexture) {
     EXPECT_TRUE(named);
 }
 
+TEST(GltfLoader, ExporterStyleFileWithTwoScenes) {
+    const std::string file = scene("blender_like.glb");
+    GltfContent first = loadGltfContent(file);
+    ASSERT_EQ(first.instances.size(), 2u);  // the cube and the lamp bulb; lights and the rig draw nothing
+    ASSERT_EQ(first.cameras.size(), 1u);
+    EXPECT_EQ(first.cameras[0].name, "Camera");
+    EXPECT_EQ(first.lights.size(), 2u);
+    // The cube's material: the base colour texture is used; normal and occlusion maps are ignored.
+    EXPECT_TRUE(first.instances[0].material.baseColorTexture);
+    EXPECT_FALSE(first.instances[0].material.unlit);
+    // KHR_materials_emissive_strength multiplies the emissive factor: (1, 0.8, 0.4) × 0.8.
+    EXPECT_NEAR(first.instances[1].material.emissiveFactor.y, 0.64f, 1e-6);
+    // The camera sits 8 units from the rig's centre, looking at it.
+    const Mat4d& c = first.cameras[0].camera.cameraToWorld;
+    EXPECT_NEAR(length(c.translation()), 8.0, 1e-9);
+    Vec3d forward = transformDirection(c, Vec3d{0, 0, -1});
+    EXPECT_NEAR(dot(normalize(forward), normalize(-c.translation())), 1.0, 1e-9);
+
+    GltfLoadOptions options;
+    options.sceneIndex = 1;
+    Scene second = loadGltfScene(file, options);
+    ASSERT_EQ(second.instances.size(), 1u);
+    EXPECT_EQ(second.instances[0].name, "Other");
+    EXPECT_TRUE(second.lights.empty());  // the lights are nodes of scene 0 only
+}
+
 TEST(GltfLoader, AutomaticCameraFramesTheBoundingSphere) {
     GltfContent c = loadGltfContent(scene("hierarchy.gltf"));
     const double aspect = 4.0 / 3.0;
