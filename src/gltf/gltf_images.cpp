@@ -16,6 +16,9 @@ namespace rasterpipe::gltf {
 
 namespace {
 
+// Texels are stored as four floats: 2^25 of them (a 5792² image) take 512 MiB plus mips.
+constexpr std::size_t kMaxTextureTexels = std::size_t{1} << 25;
+
 // OpenImageIO picks its reader by the file name's extension; the bytes' signature decides.
 const char* formatNameFor(const unsigned char* bytes, std::size_t size) {
     if (size >= 8 && std::memcmp(bytes, "\x89PNG\r\n\x1a\n", 8) == 0) return "memory.png";
@@ -45,6 +48,10 @@ TextureLevel decodeImageBytes(const unsigned char* bytes, std::size_t size, bool
         spec.nchannels < 1 || spec.nchannels > 4) {
         throw std::runtime_error("unsupported image size or channel count (" + std::to_string(spec.width) + "x" +
                                  std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) + " channels)");
+    }
+    if (static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) > kMaxTextureTexels) {
+        throw std::runtime_error("the image is absurdly large (" + std::to_string(spec.width) + "x" +
+                                 std::to_string(spec.height) + " texels, more than " + std::to_string(kMaxTextureTexels) + ")");
     }
     const int channels = spec.nchannels;
     std::vector<float> raw(static_cast<std::size_t>(spec.width) * spec.height * channels);

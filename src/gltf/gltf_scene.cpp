@@ -257,6 +257,9 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
         visited[n] = true;
         const tinygltf::Node& node = model.nodes[n];
         const Mat4d world = item.parentToWorld * localTransform(node, file, place);
+        if (node.skin >= 0) {
+            content.warnings.push_back(file + ": " + place + ": skinning is not implemented; the mesh is drawn in its bind pose");
+        }
         if (node.mesh >= 0) {
             if (static_cast<std::size_t>(node.mesh) >= model.meshes.size()) {
                 throw InputError(file, place + ".mesh", "mesh " + std::to_string(node.mesh) + " does not exist");
@@ -266,6 +269,10 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
             } else {
                 const tinygltf::Mesh& mesh = model.meshes[static_cast<std::size_t>(node.mesh)];
                 for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+                    if (!mesh.primitives[p].targets.empty() && p == 0 && !meshes.count({node.mesh, 0})) {
+                        content.warnings.push_back(file + ": " + indexPlace("meshes", static_cast<std::size_t>(node.mesh)) +
+                                                   ": morph targets are not implemented; the base shape is drawn");
+                    }
                     const std::string primitivePlace = indexPlace("meshes", static_cast<std::size_t>(node.mesh)) + "." + indexPlace("primitives", p);
                     auto key = std::make_pair(node.mesh, static_cast<int>(p));
                     auto it = meshes.find(key);
