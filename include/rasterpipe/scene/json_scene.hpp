@@ -1,11 +1,14 @@
 // The JSON scene format (docs/scene-format.md, docs/scene.schema.json).
 //
 // Implements: image size and samples, background, handedness (a left-handed scene is
-// mirrored through z on load and renders as its right-handed twin), camera by look-at or
-// orientation with perspective or orthographic projection, lights, objects from built-in
-// primitives with T·R·S transforms or a matrix, orientations in every representation of
-// orientation/spec.hpp, flat colours and materials. Every error names the file and the key
-// path; JSON syntax errors name the line and column.
+// mirrored through z on load and renders as its right-handed twin), units (glTF models, in
+// metres, are scaled into scene units), camera by look-at or orientation with perspective or
+// orthographic projection, lights, objects from built-in primitives or included glTF files
+// with T·R·S transforms or a matrix, orientations in every representation of
+// orientation/spec.hpp plus "look-at", flat colours and materials. Every error names the
+// file and the key path (an included glTF's errors name its element too); JSON syntax errors
+// name the line and column.
+// Does not implement: using an included glTF file's cameras (the JSON camera is the camera).
 #pragma once
 
 #include <filesystem>
