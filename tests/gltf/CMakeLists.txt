@@ -50,12 +50,15 @@ rasterpipe_add_golden_test(NAME gltf_large_world_float SCENE scenes/gltf/large_w
 # LINEAR-minified 1-texel checker without mipmaps differs by up to 4/255 in dark texels,
 # where llvmpipe's bilinear weights (quantized to 1/256, which GL allows) and rasterpipe's
 # float weights part; lit scenes (hierarchy, lights, large_world_*) are not unlit.
+# In the list but not exact: primitive_modes agrees on 99.98 % (4 pixels of the line strip,
+# where GL's diamond-exit rule and rasterpipe's nearest-centre line rule pick differently).
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(RASTERPIPE_GLES QUIET IMPORTED_TARGET egl glesv2)
 endif()
 set(gltf_differential_scenes
   "unlit;unlit.gltf;"
+  "primitive_modes;primitive_modes.gltf;"
   "texture_transform;texture_transform.gltf;"
   "sampler_wrap;sampler_wrap.gltf;"
   "component_types;component_types.gltf;"

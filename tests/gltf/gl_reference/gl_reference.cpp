@@ -11,8 +11,9 @@
 // wrap and filters, mip selection by GL's own derivatives, our mip chain uploaded as RGBA32F
 // levels), depth-tested, blended and culled by llvmpipe. Colour goes into an RGBA32F
 // framebuffer so that llvmpipe's sRGB encoder is not part of the comparison.
-// Does not implement: lit materials (every material is drawn unlit), lines and points
-// (GL's diamond-exit lines are not rasterpipe's line rule; they are skipped with a note).
+// Lines and points are drawn too (width and size 1); GL's diamond-exit rule for lines is not
+// rasterpipe's line rule, so scenes with lines are compared only where they agree.
+// Does not implement: lit materials (every material is drawn unlit).
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GLES3/gl3.h>
@@ -52,6 +53,7 @@ void main() {
     vTexcoord0 = texcoord0;
     vTexcoord1 = texcoord1;
     gl_Position = eyeToClip * vec4(eyePosition, 1.0);
+    gl_PointSize = 1.0;
 }
 )";
 
@@ -235,10 +237,6 @@ int main(int argc, char** argv) {
     std::map<const Texture*, GLuint> textures;
     for (const MeshInstance* instance : order) {
         const ObjectSpaceMesh& mesh = *instance->mesh;
-        if (mesh.topology != Topology::Triangles) {
-            std::cerr << "gl_reference: skipping " << mesh.name << " (lines and points are not compared)\n";
-            continue;
-        }
         const Material& m = instance->material;
         const Mat4d modelToEye = worldToEye * instance->modelToWorld;
         std::vector<float> vertices;
@@ -298,7 +296,7 @@ int main(int argc, char** argv) {
             glDisable(GL_BLEND);
             glDepthMask(GL_TRUE);
         }
-        if (m.doubleSided) {
+        if (m.doubleSided || mesh.topology != Topology::Triangles) {
             glDisable(GL_CULL_FACE);
         } else {
             glEnable(GL_CULL_FACE);
@@ -307,7 +305,10 @@ int main(int argc, char** argv) {
         // The y flip mirrors the picture, and a negative-determinant model TM mirrors it again.
         bool mirrored = modelToEye.upperLeft3x3().determinant() < 0;
         glFrontFace(mirrored ? GL_CCW : GL_CW);
-        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT, nullptr);
+        const GLenum mode = mesh.topology == Topology::Triangles ? GL_TRIANGLES
+                            : mesh.topology == Topology::Lines ? GL_LINES
+                                                               : GL_POINTS;
+        glDrawElements(mode, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT, nullptr);
     }
     glFinish();
     LinearImage image;
