@@ -32,6 +32,16 @@ rasterpipe_debug_golden_trace(pixel-42-17 ${debug_scene} --pixel 42,17)
 rasterpipe_debug_golden_trace(triangle-front ${debug_scene} --triangle "front (cut by the left plane):0:0")
 rasterpipe_debug_golden_trace(triangle-hidden ${debug_scene} --triangle 2:0:0)
 
+# The text report of the same pixel, byte for byte (it prints 6 significant digits, 9 for
+# depths), so that the readable format is pinned as well.
+add_test(NAME trace.golden.pixel-32-24-text
+  COMMAND ${CMAKE_COMMAND}
+    -DRASTERPIPE=$<TARGET_FILE:rasterpipe> -DJSON_DIFF=$<TARGET_FILE:json_diff> -DFORMAT=text
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} "-DTRACE_ARGS=${debug_scene}|--pixel|32,24"
+    -DEXPECTED=${expected_dir}/pixel-32-24.txt -DACTUAL=${CMAKE_CURRENT_BINARY_DIR}/pixel-32-24.actual.txt
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_golden_trace.cmake)
+set_tests_properties(trace.golden.pixel-32-24-text PROPERTIES LABELS "cli;golden")
+
 # The four stage pictures and stages.json of the debug scene at 320x240.
 add_test(NAME stages.golden.two-triangles
   COMMAND ${CMAKE_COMMAND}

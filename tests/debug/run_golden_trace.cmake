@@ -1,6 +1,7 @@
 # ctest driver of the golden traces: runs `rasterpipe trace ... --json -o ACTUAL` in the
 # source directory (so the scene path in the output is the relative one) and compares the
 # result with the committed EXPECTED file using json_diff (exact numbers, 9 digits).
+# With -DFORMAT=text it runs without --json and compares the text report byte for byte.
 # -DUPDATE=ON rewrites EXPECTED instead (tests/debug/update-expected, never a test run).
 foreach(v RASTERPIPE JSON_DIFF SOURCE_DIR EXPECTED ACTUAL TRACE_ARGS)
   if(NOT DEFINED ${v})
@@ -8,7 +9,11 @@ foreach(v RASTERPIPE JSON_DIFF SOURCE_DIR EXPECTED ACTUAL TRACE_ARGS)
   endif()
 endforeach()
 string(REPLACE "|" ";" args "${TRACE_ARGS}")
-execute_process(COMMAND ${RASTERPIPE} trace ${args} --json -o ${ACTUAL}
+set(json_flag --json)
+if(FORMAT STREQUAL "text")
+  set(json_flag "")
+endif()
+execute_process(COMMAND ${RASTERPIPE} trace ${args} ${json_flag} -o ${ACTUAL}
   WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "rasterpipe trace ${args} failed (exit ${rc}): ${err}")
@@ -20,6 +25,14 @@ if(UPDATE)
 endif()
 if(NOT EXISTS ${EXPECTED})
   message(FATAL_ERROR "no expected trace ${EXPECTED}; create it on purpose with tests/debug/update-expected")
+endif()
+if(FORMAT STREQUAL "text")
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${ACTUAL} ${EXPECTED} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    execute_process(COMMAND diff -u ${EXPECTED} ${ACTUAL} OUTPUT_VARIABLE out)
+    message(FATAL_ERROR "the text trace differs from ${EXPECTED}:\n${out}actual: ${ACTUAL}")
+  endif()
+  return()
 endif()
 execute_process(COMMAND ${JSON_DIFF} ${ACTUAL} ${EXPECTED} RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 if(NOT rc EQUAL 0)
