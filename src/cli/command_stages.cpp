@@ -38,7 +38,7 @@ Renders SCENE and writes into DIR (which must exist):
                  clipped polygons (weights, planes), NDC, screen, fan pieces and culling
 
 options:
-  --width W, --height H    picture size (default: the scene's, shrunk to fit 400x300)
+  --width W, --height H    picture size (default: the scene's aspect ratio, fitted to 400x300)
   --samples N              samples per pixel (default: the scene's)
   --scene N, --camera N|NAME   glTF: as for render
   -q, --quiet              print nothing on success
@@ -46,7 +46,7 @@ options:
 exit codes: 0 written, 2 bad input, 3 internal error
 )";
 
-// Pictures small enough for golden tests and a glance, unless asked otherwise.
+// Pictures small enough for golden tests and a glance, large enough for the legend.
 constexpr int kDefaultMaxWidth = 400;
 constexpr int kDefaultMaxHeight = 300;
 
@@ -112,10 +112,11 @@ int runStages(const Arguments& args) {
     if (o.width && !o.height) o.height = std::max(1, static_cast<int>(std::lround(*o.width / aspect)));
     if (o.height && !o.width) o.width = std::max(1, static_cast<int>(std::lround(*o.height * aspect)));
     if (!o.width) {
-        double shrink = std::min({1.0, kDefaultMaxWidth / static_cast<double>(scene.width),
-                                  kDefaultMaxHeight / static_cast<double>(scene.height)});
-        o.width = std::max(1, static_cast<int>(std::lround(scene.width * shrink)));
-        o.height = std::max(1, static_cast<int>(std::lround(scene.height * shrink)));
+        // Fit the box both ways: a tiny scene is enlarged so that the legend fits.
+        double fit = std::min(kDefaultMaxWidth / static_cast<double>(scene.width),
+                              kDefaultMaxHeight / static_cast<double>(scene.height));
+        o.width = std::max(1, static_cast<int>(std::lround(scene.width * fit)));
+        o.height = std::max(1, static_cast<int>(std::lround(scene.height * fit)));
     }
     scene.width = *o.width;
     scene.height = *o.height;
