@@ -44,6 +44,7 @@ thresholds (idiff's defaults):
   --warn X          per-channel difference a pixel warns at (1e-6)
   --warnpercent P   percentage of pixels allowed to warn (0)
   --hardwarn X      warn if any channel of any pixel differs by more (inf)
+  --minssim S       also fail when the mean SSIM is below S (not idiff's; unchecked by default)
 output:
   --json            print a JSON object instead of the summary line
   --diff D.png      write a difference picture (heat map over the dimmed expected image)
@@ -79,6 +80,7 @@ CompareOptions parseOptions(const Arguments& args) {
         else if (word == "--warn") options.thresholds.warn = parseThreshold(word, cursor.valueFor(word));
         else if (word == "--warnpercent") options.thresholds.warnPercent = parseThreshold(word, cursor.valueFor(word));
         else if (word == "--hardwarn") options.thresholds.hardWarn = parseThreshold(word, cursor.valueFor(word));
+        else if (word == "--minssim") options.thresholds.minSSIM = ArgumentCursor::parseDouble(word, cursor.valueFor(word));
         else if (word == "--json") options.json = true;
         else if (word == "--dir") options.folders = true;
         else if (word == "--diff") options.diff = cursor.valueFor(word);

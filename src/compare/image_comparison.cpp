@@ -92,6 +92,12 @@ ImageComparison compareImages(const OIIO::ImageBuf& actual, const OIIO::ImageBuf
     comparison.counts.pixelsOverFail = results.nfail;
     comparison.counts.pixelsOverWarn = results.nwarn;
     comparison.counts.maxError = results.maxerror;
+    comparison.ssim = meanSSIM(actual, expected);
+    comparison.counts.ssim = comparison.ssim;
+    if (thresholds.minSSIM && !comparison.ssim) {
+        throw InputError("", "--minssim", "SSIM needs images of at least 11x11 pixels, these are " +
+                                              std::to_string(spec.width) + "x" + std::to_string(spec.height));
+    }
     comparison.verdict = decideVerdict(comparison.counts, thresholds);
     if (results.maxerror > 0.0) {
         comparison.maxX = results.maxx;
@@ -101,7 +107,6 @@ ImageComparison compareImages(const OIIO::ImageBuf& actual, const OIIO::ImageBuf
     comparison.meanError = results.meanerror;
     comparison.rmse = results.rms_error;
     comparison.psnr = results.rms_error > 0.0 ? 20.0 * std::log10(1.0 / results.rms_error) : kInfinity;
-    comparison.ssim = meanSSIM(actual, expected);
     return comparison;
 }
 

@@ -51,6 +51,7 @@ std::string formatSummary(const ImageComparison& c, const std::string& actualNam
     line += "; mean error " + formatNumber(c.meanError) + "; RMSE " + formatNumber(c.rmse) + "; PSNR " +
             (std::isinf(c.psnr) ? std::string("inf") : formatNumber(c.psnr, 4)) + " dB; SSIM " +
             (c.ssim ? formatNumber(*c.ssim, 5) : std::string("n/a (smaller than 11x11)"));
+    if (t.minSSIM && c.ssim && *c.ssim < *t.minSSIM) line += " < minssim " + formatNumber(*t.minSSIM, 5);
     return line;
 }
 
@@ -67,7 +68,8 @@ std::string formatJson(const ImageComparison& c, const std::string& actualName, 
                        {"hardfail", numberOrNull(c.thresholds.hardFail)},
                        {"warn", numberOrNull(c.thresholds.warn)},
                        {"warnpercent", c.thresholds.warnPercent},
-                       {"hardwarn", numberOrNull(c.thresholds.hardWarn)}};
+                       {"hardwarn", numberOrNull(c.thresholds.hardWarn)},
+                       {"minssim", c.thresholds.minSSIM ? nlohmann::json(*c.thresholds.minSSIM) : nlohmann::json(nullptr)}};
     j["pixels"] = c.counts.pixels;
     j["pixels_over_fail"] = c.counts.pixelsOverFail;
     j["percent_over_fail"] = c.percentOverFail();

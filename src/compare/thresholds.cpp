@@ -24,6 +24,7 @@ Verdict decideVerdict(const ThresholdCounts& counts, const Thresholds& threshold
     if (static_cast<double>(counts.pixelsOverFail) > allowedFailures || counts.maxError > thresholds.hardFail) {
         return Verdict::Fail;
     }
+    if (thresholds.minSSIM && counts.ssim && *counts.ssim < *thresholds.minSSIM) return Verdict::Fail;
     if (static_cast<double>(counts.pixelsOverWarn) > allowedWarnings || counts.maxError > thresholds.hardWarn) {
         return Verdict::Warn;
     }
@@ -53,6 +54,9 @@ void validateThresholds(const Thresholds& thresholds) {
     requireNonNegative("--warn", thresholds.warn);
     requirePercentage("--warnpercent", thresholds.warnPercent);
     requireNonNegative("--hardwarn", thresholds.hardWarn);
+    if (thresholds.minSSIM && !(*thresholds.minSSIM >= -1.0 && *thresholds.minSSIM <= 1.0)) {
+        throw InputError("", "--minssim", "expected a number between -1 and 1, got " + std::to_string(*thresholds.minSSIM));
+    }
 }
 
 }  // namespace rasterpipe::compare

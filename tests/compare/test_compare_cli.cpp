@@ -67,6 +67,16 @@ TEST_F(CompareCli, OnePixelChangePassesWithinFailPercentAndFailsAtHardFail) {
     EXPECT_NE(hard.out.find("> hardfail 0.2"), std::string::npos) << hard.out;
 }
 
+// SSIM of the one-pixel change is about 0.999 (printed in the summary): a bound above it
+// fails, a bound below passes.
+TEST_F(CompareCli, MinSSIMGatesOnTheMeanSSIM) {
+    const std::string loose = " --fail 1 --warn 1";
+    CommandResult below = compare(q(onePixel) + " " + q(reference) + loose + " --minssim 0.9999");
+    EXPECT_EQ(below.exitCode, 1) << below.out << below.err;
+    EXPECT_NE(below.out.find("< minssim 0.9999"), std::string::npos) << below.out;
+    EXPECT_EQ(compare(q(onePixel) + " " + q(reference) + loose + " --minssim 0.99").exitCode, 0);
+}
+
 TEST_F(CompareCli, WarnExitsZero) {
     CommandResult r = compare(q(onePixel) + " " + q(reference) + " --fail 0.1 --failpercent 0.03");
     EXPECT_EQ(r.exitCode, 0) << r.err;
