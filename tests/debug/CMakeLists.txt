@@ -82,7 +82,12 @@ add_executable(gdb_subject gdb_subject.cpp
 target_link_libraries(gdb_subject PRIVATE rasterpipe_math rasterpipe_warnings)
 target_include_directories(gdb_subject PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_compile_options(gdb_subject PRIVATE -O0 -g)
+# Without gdb the test exits with 77, which ctest reports as skipped (SKIP_RETURN_CODE), after
+# saying why; a gdb without Python is reported as skipped through the "SKIPPED:" line.
+set(gdb_skip_code 77)
 add_test(NAME debug.gdb_pretty_printers
-  COMMAND ${CMAKE_COMMAND} -DGDB_SUBJECT=$<TARGET_FILE:gdb_subject> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+  COMMAND sh -c "command -v gdb >/dev/null || { echo 'SKIPPED: gdb is not installed, so the gdb pretty-printers cannot be tested (apt-get install gdb)'; exit ${gdb_skip_code}; }; exec \"$0\" \"$@\""
+    ${CMAKE_COMMAND} -DGDB_SUBJECT=$<TARGET_FILE:gdb_subject> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_gdb_test.cmake)
-set_tests_properties(debug.gdb_pretty_printers PROPERTIES LABELS unit SKIP_REGULAR_EXPRESSION "SKIPPED:")
+set_tests_properties(debug.gdb_pretty_printers PROPERTIES LABELS unit
+  SKIP_RETURN_CODE ${gdb_skip_code} SKIP_REGULAR_EXPRESSION "SKIPPED:")

@@ -1,7 +1,8 @@
 # The gdb pretty-printer test: runs gdb in batch mode on gdb_subject with gdb_printers.gdb
-# and checks that every printer printed what it must. When gdb or its Python is missing it
-# prints "SKIPPED: <why>" and the test's SKIP_REGULAR_EXPRESSION reports it as skipped
-# (CMake 3.25 has no cmake_language(EXIT) to return ctest's SKIP_RETURN_CODE from a script).
+# and checks that every printer printed what it must. A missing gdb is caught before this
+# script by the test's shell wrapper (exit 77, SKIP_RETURN_CODE); here, when gdb or its Python
+# is missing, it prints "SKIPPED: <why>", which the test's SKIP_REGULAR_EXPRESSION reports as
+# skipped (CMake 3.25 has no cmake_language(EXIT) to return an exit code from a script).
 foreach(v GDB_SUBJECT SOURCE_DIR)
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "run_gdb_test.cmake: ${v} is not set")
