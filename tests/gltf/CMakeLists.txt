@@ -118,3 +118,27 @@ foreach(bad IN LISTS gltf_bad_inputs)
             $<TARGET_FILE:rasterpipe> ${bad} ${PROJECT_BINARY_DIR} ${bad_name})
   set_tests_properties(gltf.exit_code_2.${bad_name} PROPERTIES LABELS cli)
 endforeach()
+
+# Picture against picture through the command line (tests/gltf/compare-renders.cmake).
+function(gltf_compare_renders name a b expect)
+  cmake_parse_arguments(ARG "" "" "RENDER_ARGS;COMPARE_ARGS" ${ARGN})
+  file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/compare-renders)
+  add_test(NAME gltf.compare.${name}
+    COMMAND ${CMAKE_COMMAND} -DRASTERPIPE=$<TARGET_FILE:rasterpipe> -DA=${PROJECT_SOURCE_DIR}/${a} -DB=${PROJECT_SOURCE_DIR}/${b}
+            -DOUTPUT=${PROJECT_BINARY_DIR}/compare-renders/${name} -DEXPECT=${expect}
+            "-DRENDER_ARGS=${ARG_RENDER_ARGS}" "-DCOMPARE_ARGS=${ARG_COMPARE_ARGS}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/compare-renders.cmake)
+  set_tests_properties(gltf.compare.${name} PROPERTIES LABELS golden)
+endfunction()
+# The issue's large-world criterion: 1e7 from the origin, at most 0.1 % of pixels differ
+# (by more than one 8-bit step) from the same scene at the origin; in float they must not.
+gltf_compare_renders(large_world_double scenes/gltf/large_world_origin.gltf scenes/gltf/large_world_far.gltf same
+  RENDER_ARGS --width 160 --height 120 --samples 1
+  COMPARE_ARGS --fail 0.004 --failpercent 0.1 --warn 0.004 --warnpercent 0.1)
+gltf_compare_renders(large_world_float_jitters scenes/gltf/large_world_origin.gltf scenes/gltf/large_world_far.gltf different
+  RENDER_ARGS --width 160 --height 120 --samples 1 --precision float
+  COMPARE_ARGS --fail 0.004 --failpercent 5 --warn 0.004 --warnpercent 5)
+# A left-handed scene renders as its mirrored right-handed twin (one 8-bit step of rounding
+# on at most 0.1 % of pixels: the twin's rotations are written, not mirrored).
+gltf_compare_renders(handedness_twins scenes/json/handedness_left.json scenes/json/handedness_right.json same
+  COMPARE_ARGS --fail 0.004 --failpercent 0 --warn 0.004 --warnpercent 0.1)
