@@ -22,7 +22,8 @@ foreach(pair
     "gltf_external_files;external_files.gltf"
     "gltf_missing_texture;missing_texture.gltf"
     "gltf_lights;lights.gltf"
-    "gltf_large_world_far;large_world_far.gltf")
+    "gltf_large_world_far;large_world_far.gltf"
+    "gltf_perspective_floor;perspective_floor.gltf")
   list(GET pair 0 name)
   list(GET pair 1 file)
   rasterpipe_add_golden_test(NAME ${name} SCENE scenes/gltf/${file} RENDER_ARGS ${gltf_small})
@@ -49,7 +50,12 @@ rasterpipe_add_golden_test(NAME gltf_large_world_float SCENE scenes/gltf/large_w
 # Not in the list: sampler_filters.gltf agrees on 99.77 % of pixels only (measured): its
 # LINEAR-minified 1-texel checker without mipmaps differs by up to 4/255 in dark texels,
 # where llvmpipe's bilinear weights (quantized to 1/256, which GL allows) and rasterpipe's
-# float weights part; lit scenes (hierarchy, lights, large_world_*) are not unlit.
+# float weights part; perspective_floor.gltf (a mipmapped checker floor to the horizon)
+# agrees on 92.35 % only, every difference ≤ 13/255 and in minified texels: llvmpipe takes
+# one level of detail per 2×2 quad from coarse derivatives (with 8-bit LOD fractions),
+# rasterpipe per pixel from analytic ones (quad derivatives in the reference back end were
+# measured to bring it to 95.26 %, not to 99.9 %); lit scenes (hierarchy, lights,
+# large_world_*) are not unlit.
 # In the list but not exact: primitive_modes agrees on 99.98 % (4 pixels of the line strip,
 # where GL's diamond-exit rule and rasterpipe's nearest-centre line rule pick differently).
 find_package(PkgConfig QUIET)
