@@ -18,6 +18,21 @@ option(RASTERPIPE_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs cla
 
 # Every dependency comes from a Debian 12 package; nothing is vendored or downloaded.
 find_package(OpenImageIO REQUIRED)
+# Debian 12's OpenImageIO config names /usr/include/opencv4 among its include directories,
+# which exists only when libopencv-dev is installed (we do not need it): CMake refuses an
+# imported target with a missing include directory, so drop the ones that do not exist.
+foreach(property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  get_target_property(directories OpenImageIO::OpenImageIO ${property})
+  if(directories)
+    set(existing "")
+    foreach(directory IN LISTS directories)
+      if(EXISTS "${directory}")
+        list(APPEND existing "${directory}")
+      endif()
+    endforeach()
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${property} "${existing}")
+  endif()
+endforeach()
 find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
