@@ -16,12 +16,16 @@ constexpr const char* kUsage = R"(usage: rasterpipe COMMAND [ARGS...]
 
 commands:
   render SCENE -o OUT.png [--width W] [--height H] [--samples N] [--background #RRGGBB]
+         [--precision double|float] [--scene N] [--camera N|NAME]
                          render a JSON scene or a glTF 2.0 file to a PNG
   orient SPEC [--to REPR,...] [--json] | orient --batch
                          convert an orientation between every representation
-  compare ACTUAL EXPECTED [--fail X] [--failpercent P] [--hardfail X] [--warn X] [--json]
-                         compare two images the way golden-image tests do
-  trace SCENE --pixel X,Y | --triangle MESH:PRIMITIVE:INDEX
+  compare ACTUAL EXPECTED [--fail X] [--failpercent P] [--hardfail X] [--warn X]
+          [--warnpercent P] [--hardwarn X] [--minssim S] [--json] [--diff D.png]
+          [--side-by-side S.png]
+  compare --dir ACTUAL_DIR EXPECTED_DIR [--report R.html] [thresholds]
+                         compare images the way golden-image tests do (idiff's rules)
+  trace SCENE --pixel X,Y | --triangle MESH:PRIMITIVE:INDEX [--json]
                          follow a pixel or a triangle through every pipeline stage
   stages SCENE -o DIR    write one picture per space of the pipeline
 
