@@ -12,7 +12,7 @@
 #include <rasterpipe/pipeline/render.hpp>
 #include <rasterpipe/raster/fixed_point.hpp>
 #include <rasterpipe/raster/sample_pattern.hpp>
-#include <rasterpipe/scene/json_scene.hpp>
+#include <rasterpipe/scene/scene_file.hpp>
 
 #include "arguments.hpp"
 #include "commands.hpp"
@@ -101,14 +101,6 @@ RenderCommandOptions parseRenderArguments(const Arguments& args) {
     return o;
 }
 
-bool hasExtension(const std::filesystem::path& path, std::initializer_list<const char*> extensions) {
-    std::string ext = path.extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    for (const char* e : extensions)
-        if (ext == e) return true;
-    return false;
-}
-
 }  // namespace
 
 int runRender(const Arguments& args) {
@@ -127,15 +119,7 @@ int runRender(const Arguments& args) {
     if (!hasExtension(outputPath, {".png"})) throw InputError(o.outputPath, "", "the output must be a .png file");
 
     auto start = std::chrono::steady_clock::now();
-    Scene scene;
-    if (hasExtension(scenePath, {".gltf", ".glb"})) {
-        scene = loadGltfScene(scenePath, o.gltf);
-    } else if (hasExtension(scenePath, {".json"})) {
-        if (o.gltf.sceneIndex || o.gltf.camera) throw InputError(o.scenePath, "", "--scene and --camera are for glTF files");
-        scene = loadJsonScene(scenePath);
-    } else {
-        throw InputError(o.scenePath, "", "unknown scene type: expected .json, .gltf or .glb");
-    }
+    Scene scene = loadSceneFile(scenePath, o.gltf);
     for (const std::string& warning : scene.warnings) std::cerr << "rasterpipe render: warning: " << warning << "\n";
     if (o.width && !o.height) {
         o.height = std::max(1, static_cast<int>(std::lround(static_cast<double>(*o.width) * scene.height / scene.width)));

@@ -18,6 +18,8 @@
 #include <rasterpipe/raster/fixed_point.hpp>
 #include <rasterpipe/raster/sample_pattern.hpp>
 
+#include <rasterpipe/scene/scene_file.hpp>
+
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -107,7 +109,7 @@ int runStages(const Arguments& args) {
     std::filesystem::path dir = o.outputDir;
     if (!std::filesystem::is_directory(dir)) throw InputError(o.outputDir, "", "the output directory does not exist");
 
-    Scene scene = debug::loadSceneFile(o.scenePath, o.gltf);
+    Scene scene = loadSceneFile(o.scenePath, o.gltf);
     double aspect = static_cast<double>(scene.width) / scene.height;
     if (o.width && !o.height) o.height = std::max(1, static_cast<int>(std::lround(*o.width / aspect)));
     if (o.height && !o.width) o.width = std::max(1, static_cast<int>(std::lround(*o.height * aspect)));

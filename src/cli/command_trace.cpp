@@ -15,6 +15,8 @@
 #include <rasterpipe/raster/fixed_point.hpp>
 #include <rasterpipe/raster/sample_pattern.hpp>
 
+#include <rasterpipe/scene/scene_file.hpp>
+
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -112,7 +114,7 @@ int runTrace(const Arguments& args) {
             throw InputError(*o.output, "", "the output directory does not exist");
         }
     }
-    Scene scene = debug::loadSceneFile(o.scenePath, o.gltf);
+    Scene scene = loadSceneFile(o.scenePath, o.gltf);
     // The same size rules as `rasterpipe render`, so a trace describes the same image.
     if (o.width && !o.height) {
         o.height = std::max(1, static_cast<int>(std::lround(static_cast<double>(*o.width) * scene.height / scene.width)));

@@ -4,7 +4,6 @@
 #include <string_view>
 
 #include <rasterpipe/io/input_error.hpp>
-#include <rasterpipe/scene/json_scene.hpp>
 
 namespace rasterpipe::debug {
 
@@ -14,14 +13,6 @@ bool parseNonNegative(std::string_view text, long long& value) {
     if (text.empty()) return false;
     auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     return error == std::errc() && end == text.data() + text.size() && value >= 0;
-}
-
-bool hasExtension(const std::filesystem::path& path, std::initializer_list<const char*> extensions) {
-    std::string ext = path.extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    for (const char* e : extensions)
-        if (ext == e) return true;
-    return false;
 }
 
 }  // namespace
@@ -98,15 +89,6 @@ TriangleSelection parseTriangleSelection(const std::string& option, const std::s
                                          "), not " + std::to_string(index + 1));
     }
     return {instance, static_cast<std::uint32_t>(index)};
-}
-
-Scene loadSceneFile(const std::filesystem::path& path, const GltfLoadOptions& gltf) {
-    if (hasExtension(path, {".gltf", ".glb"})) return loadGltfScene(path, gltf);
-    if (hasExtension(path, {".json"})) {
-        if (gltf.sceneIndex || gltf.camera) throw InputError(path.string(), "", "--scene and --camera are for glTF files");
-        return loadJsonScene(path);
-    }
-    throw InputError(path.string(), "", "unknown scene type: expected .json, .gltf or .glb");
 }
 
 }  // namespace rasterpipe::debug

@@ -35,7 +35,4 @@ PixelSelection parsePixelSelection(const std::string& option, const std::string&
 // Throws InputError("", option, problem) naming what exists when the selection does not.
 TriangleSelection parseTriangleSelection(const std::string& option, const std::string& text, const Scene& scene);
 
-// A JSON scene (.json) or glTF 2.0 (.gltf, .glb), as `rasterpipe render` loads it.
-Scene loadSceneFile(const std::filesystem::path& path, const GltfLoadOptions& gltf = {});
-
 }  // namespace rasterpipe::debug

@@ -1,0 +1,28 @@
+#include <rasterpipe/scene/scene_file.hpp>
+
+#include <cctype>
+#include <string>
+
+#include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/scene/json_scene.hpp>
+
+namespace rasterpipe {
+
+bool hasExtension(const std::filesystem::path& path, std::initializer_list<const char*> extensions) {
+    std::string ext = path.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* e : extensions)
+        if (ext == e) return true;
+    return false;
+}
+
+Scene loadSceneFile(const std::filesystem::path& path, const GltfLoadOptions& gltf) {
+    if (hasExtension(path, {".gltf", ".glb"})) return loadGltfScene(path, gltf);
+    if (hasExtension(path, {".json"})) {
+        if (gltf.sceneIndex || gltf.camera) throw InputError(path.string(), "", "--scene and --camera are for glTF files");
+        return loadJsonScene(path);
+    }
+    throw InputError(path.string(), "", "unknown scene type: expected .json, .gltf or .glb");
+}
+
+}  // namespace rasterpipe
