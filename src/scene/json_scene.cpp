@@ -21,6 +21,10 @@ namespace rasterpipe {
 
 namespace {
 
+// Sphere segments and rings and plane subdivisions: at most 1024 each, i.e. about two million
+// triangles, so that a typo cannot ask for gigabytes (4096² quads would be 33 million).
+constexpr int kMaxPrimitiveDivisions = 1024;
+
 // Mirroring through the x–y plane turns a left-handed scene into its right-handed twin.
 const Mat4d kMirrorZ = scale(Vec3d{1, 1, -1});
 
@@ -155,12 +159,12 @@ Light readLight(const JsonReader& node, bool leftHanded) {
 std::shared_ptr<const ObjectSpaceMesh> readPrimitive(const JsonReader& object, const std::string& kind) {
     if (kind == "cube") return std::make_shared<ObjectSpaceMesh>(makeCube());
     if (kind == "sphere") {
-        int segments = object.has("segments") ? object.child("segments").integerInRange(3, 4096) : 48;
-        int rings = object.has("rings") ? object.child("rings").integerInRange(2, 4096) : 24;
+        int segments = object.has("segments") ? object.child("segments").integerInRange(3, kMaxPrimitiveDivisions) : 48;
+        int rings = object.has("rings") ? object.child("rings").integerInRange(2, kMaxPrimitiveDivisions) : 24;
         return std::make_shared<ObjectSpaceMesh>(makeUvSphere(segments, rings));
     }
     if (kind == "plane") {
-        int subdivisions = object.has("subdivisions") ? object.child("subdivisions").integerInRange(1, 4096) : 1;
+        int subdivisions = object.has("subdivisions") ? object.child("subdivisions").integerInRange(1, kMaxPrimitiveDivisions) : 1;
         return std::make_shared<ObjectSpaceMesh>(makePlane(subdivisions));
     }
     if (kind == "triangle") {

@@ -57,6 +57,7 @@ expect_bad bad-orientation "objects[0].transform.orientation.euler-xqz" '{"objec
 expect_bad look-at-self "camera.look_at: the camera cannot look at its own position" '{"camera": {"position": [1, 2, 3], "look_at": [1, 2, 3]}}'
 expect_bad not-an-object "expected an object" '[1, 2, 3]'
 expect_bad number-overflow "number-overflow.json: invalid JSON: number overflow" '{"image": {"width": 1e999}}'
+expect_bad absurd-sphere "objects[0].segments: must be an integer from 3 to 1024, got 4096" '{"objects": [{"primitive": "sphere", "segments": 4096}]}'
 expect_bad bad-samples-option "--samples: must be 1, 2, 4, 8 or 16" "{$good_camera}" --samples 3
 expect_bad bad-width-option "--width: expected a positive integer, got '-4'" "{$good_camera}" --width -4
 expect_bad bad-background-option "--background: expected #RRGGBB" "{$good_camera}" --background blue
