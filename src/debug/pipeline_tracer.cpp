@@ -13,26 +13,6 @@ namespace rasterpipe::debug {
 
 namespace {
 
-// The fragment shader input for pixel (x, y), built exactly as reference_backend.cpp builds
-// it: varyings at the pixel centre, texture-coordinate derivatives by forward differences.
-FragmentInput fragmentInputAt(const TriangleSetup& setup, const ScreenTriangle& triangle, int x, int y) {
-    Vec3d lambda = barycentricAt(setup, samplePosition(x, y, 0, 0));
-    FragmentInput input;
-    input.x = x;
-    input.y = y;
-    input.varyings = interpolateVaryings(setup, lambda);
-    input.frontFacing = triangle.frontFacing;
-    input.faceNormal = triangle.faceNormal;
-    Vec2f dx0, dx1, dy0, dy1;
-    interpolateTexcoords(setup, barycentricAt(setup, samplePosition(x + 1, y, 0, 0)), dx0, dx1);
-    interpolateTexcoords(setup, barycentricAt(setup, samplePosition(x, y + 1, 0, 0)), dy0, dy1);
-    input.texcoordDx = dx0 - input.varyings.texcoord();
-    input.texcoordDy = dy0 - input.varyings.texcoord();
-    input.texcoord1Dx = dx1 - input.varyings.texcoord1();
-    input.texcoord1Dy = dy1 - input.varyings.texcoord1();
-    return input;
-}
-
 void readPixel(const Framebuffer& target, int x, int y, std::vector<Vec4f>& colors, std::vector<float>& depths) {
     colors.resize(static_cast<std::size_t>(target.samplesPerPixel()));
     depths.resize(colors.size());

@@ -58,23 +58,8 @@ void ReferenceBackend::drawTriangle(const ScreenTriangle& triangle, const DrawSt
             std::uint32_t passed = depthTestSamples(target, x, y, coverage, sampleDepths, state);
             if (passed == 0) continue;
 
-            // Shade once per pixel at its centre (extrapolated when only other samples are
-            // covered, as MSAA does without centroid sampling).
-            FixedPoint2 centre = samplePosition(x, y, 0, 0);
-            Vec3d lambda = barycentricAt(setup, centre);
-            FragmentInput input;
-            input.x = x;
-            input.y = y;
-            input.varyings = interpolateVaryings(setup, lambda);
-            input.frontFacing = triangle.frontFacing;
-            input.faceNormal = triangle.faceNormal;
-            Vec2f dx0, dx1, dy0, dy1;
-            interpolateTexcoords(setup, barycentricAt(setup, samplePosition(x + 1, y, 0, 0)), dx0, dx1);
-            interpolateTexcoords(setup, barycentricAt(setup, samplePosition(x, y + 1, 0, 0)), dy0, dy1);
-            input.texcoordDx = dx0 - input.varyings.texcoord();
-            input.texcoordDy = dy0 - input.varyings.texcoord();
-            input.texcoord1Dx = dx1 - input.varyings.texcoord1();
-            input.texcoord1Dy = dy1 - input.varyings.texcoord1();
+            // Shade once per pixel at its centre (see fragmentInputAt).
+            FragmentInput input = fragmentInputAt(setup, triangle, x, y);
 
             FragmentOutput out = state.shader->shade(input);
             ++stats.fragmentsShaded;

@@ -116,4 +116,21 @@ void interpolateTexcoords(const TriangleSetup& setup, const Vec3d& lambda, Vec2f
     texcoord1 = {blend(kVaryingTexcoord1U), blend(kVaryingTexcoord1V)};
 }
 
+FragmentInput fragmentInputAt(const TriangleSetup& setup, const ScreenTriangle& triangle, int x, int y) {
+    FragmentInput input;
+    input.x = x;
+    input.y = y;
+    input.varyings = interpolateVaryings(setup, barycentricAt(setup, samplePosition(x, y, 0, 0)));
+    input.frontFacing = triangle.frontFacing;
+    input.faceNormal = triangle.faceNormal;
+    Vec2f dx0, dx1, dy0, dy1;
+    interpolateTexcoords(setup, barycentricAt(setup, samplePosition(x + 1, y, 0, 0)), dx0, dx1);
+    interpolateTexcoords(setup, barycentricAt(setup, samplePosition(x, y + 1, 0, 0)), dy0, dy1);
+    input.texcoordDx = dx0 - input.varyings.texcoord();
+    input.texcoordDy = dy0 - input.varyings.texcoord();
+    input.texcoord1Dx = dx1 - input.varyings.texcoord1();
+    input.texcoord1Dy = dy1 - input.varyings.texcoord1();
+    return input;
+}
+
 }  // namespace rasterpipe

@@ -18,6 +18,7 @@
 
 #include <rasterpipe/pipeline/primitive_assembly.hpp>
 #include <rasterpipe/raster/fixed_point.hpp>
+#include <rasterpipe/raster/fragment_shader.hpp>
 
 namespace rasterpipe {
 
@@ -63,5 +64,11 @@ Varyings interpolateVaryings(const TriangleSetup& setup, const Vec3d& lambda);
 // Perspective-correct TEXCOORD_0 and TEXCOORD_1 at λ (cheaper than all the varyings; used
 // for the screen-space derivatives).
 void interpolateTexcoords(const TriangleSetup& setup, const Vec3d& lambda, Vec2f& texcoord0, Vec2f& texcoord1);
+
+// The fragment shader's input for pixel (x, y): varyings at the pixel centre (extrapolated
+// when only other samples are covered, as MSAA does without centroid sampling) and the
+// texture-coordinate derivatives by forward differences to the next pixel centres. Every
+// back end, and the tracer, builds shader inputs with this one function.
+FragmentInput fragmentInputAt(const TriangleSetup& setup, const ScreenTriangle& triangle, int x, int y);
 
 }  // namespace rasterpipe
