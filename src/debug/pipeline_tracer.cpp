@@ -399,7 +399,7 @@ RasterStatistics PipelineTracer::drawTriangles(std::span<const ScreenTriangle> t
                                                Framebuffer& target) {
     RasterStatistics stats;
     const bool pixelMode = request_.kind == TraceRequest::Kind::Pixel;
-    const bool pixelInside = request_.x >= 0 && request_.y >= 0 && request_.x < target.width() && request_.y < target.height();
+    const bool watchPixel = tracesPixelIn(target);
     for (std::size_t i = 0; i < triangles.size(); ++i) {
         const ScreenTriangle& t = triangles[i];
         // The renderer submits exactly the pieces it did not cull, in the order it observed them.
@@ -409,7 +409,7 @@ RasterStatistics PipelineTracer::drawTriangles(std::span<const ScreenTriangle> t
         bool traced = candidates_.count(t.primitiveIndex) != 0;
         std::vector<Vec4f> colorBefore;
         std::vector<float> depthBefore;
-        if (pixelMode && pixelInside) readPixel(target, request_.x, request_.y, colorBefore, depthBefore);
+        if (watchPixel) readPixel(target, request_.x, request_.y, colorBefore, depthBefore);
         if (traced) {
             if (pixelMode) tracePixelBefore(t, 0, piece, state, target);
             else traceTriangleBefore(t, piece, state, target);
@@ -420,7 +420,7 @@ RasterStatistics PipelineTracer::drawTriangles(std::span<const ScreenTriangle> t
             if (pixelMode) tracePixelAfter(state, target);
             else traceTriangleAfter(target);
         }
-        if (pixelMode && pixelInside && !recorded) {
+        if (watchPixel && !recorded) {
             std::vector<Vec4f> colorAfter;
             std::vector<float> depthAfter;
             readPixel(target, request_.x, request_.y, colorAfter, depthAfter);
@@ -430,45 +430,61 @@ RasterStatistics PipelineTracer::drawTriangles(std::span<const ScreenTriangle> t
     return stats;
 }
 
-RasterStatistics PipelineTracer::drawLines(std::span<const ScreenLine> lines, const DrawState& state, Framebuffer& target) {
-    const bool pixelInside = request_.kind == TraceRequest::Kind::Pixel && request_.x >= 0 && request_.y >= 0 &&
-                             request_.x < target.width() && request_.y < target.height();
-    if (!pixelInside) return reference_->drawLines(lines, state, target);
+namespace {
+
+// Draws `primitives` one at a time through `drawOne` and, for each one that changed pixel
+// (x, y), hands `record` its index and the pixel's samples before and after.
+template <typename Primitive, typename DrawOne, typename Record>
+RasterStatistics drawOneByOneWatchingPixel(std::span<const Primitive> primitives, Framebuffer& target, int x, int y,
+                                           DrawOne drawOne, Record record) {
     RasterStatistics stats;
-    for (std::size_t i = 0; i < lines.size(); ++i) {
+    for (std::size_t i = 0; i < primitives.size(); ++i) {
         TracedPrimitiveWrite write;
-        readPixel(target, request_.x, request_.y, write.colorBefore, write.depthBefore);
-        stats += reference_->drawLines(lines.subspan(i, 1), state, target);
-        readPixel(target, request_.x, request_.y, write.colorAfter, write.depthAfter);
+        readPixel(target, x, y, write.colorBefore, write.depthBefore);
+        stats += drawOne(primitives.subspan(i, 1));
+        readPixel(target, x, y, write.colorAfter, write.depthAfter);
         if (write.colorBefore == write.colorAfter && write.depthBefore == write.depthAfter) continue;
-        write.instanceIndex = instanceIndex_;
-        write.instanceName = instance_->name;
-        write.kind = "line";
-        write.index = i < visibleLines_.size() ? visibleLines_[i] : static_cast<std::uint32_t>(i);
-        pixel_.otherWrites.push_back(std::move(write));
+        record(i, std::move(write));
     }
     return stats;
 }
 
+}  // namespace
+
+bool PipelineTracer::tracesPixelIn(const Framebuffer& target) const {
+    return request_.kind == TraceRequest::Kind::Pixel && request_.x >= 0 && request_.y >= 0 &&
+           request_.x < target.width() && request_.y < target.height();
+}
+
+void PipelineTracer::recordOtherWrite(TracedPrimitiveWrite&& write, const char* kind, std::uint32_t index) {
+    write.instanceIndex = instanceIndex_;
+    write.instanceName = instance_->name;
+    write.kind = kind;
+    write.index = index;
+    pixel_.otherWrites.push_back(std::move(write));
+}
+
+RasterStatistics PipelineTracer::drawLines(std::span<const ScreenLine> lines, const DrawState& state, Framebuffer& target) {
+    if (!tracesPixelIn(target)) return reference_->drawLines(lines, state, target);
+    return drawOneByOneWatchingPixel(
+        lines, target, request_.x, request_.y,
+        [&](std::span<const ScreenLine> one) { return reference_->drawLines(one, state, target); },
+        [&](std::size_t i, TracedPrimitiveWrite&& write) {
+            recordOtherWrite(std::move(write), "line",
+                             i < visibleLines_.size() ? visibleLines_[i] : static_cast<std::uint32_t>(i));
+        });
+}
+
 RasterStatistics PipelineTracer::drawPoints(std::span<const ScreenVertex> points, const DrawState& state,
                                             Framebuffer& target) {
-    const bool pixelInside = request_.kind == TraceRequest::Kind::Pixel && request_.x >= 0 && request_.y >= 0 &&
-                             request_.x < target.width() && request_.y < target.height();
-    if (!pixelInside) return reference_->drawPoints(points, state, target);
-    RasterStatistics stats;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        TracedPrimitiveWrite write;
-        readPixel(target, request_.x, request_.y, write.colorBefore, write.depthBefore);
-        stats += reference_->drawPoints(points.subspan(i, 1), state, target);
-        readPixel(target, request_.x, request_.y, write.colorAfter, write.depthAfter);
-        if (write.colorBefore == write.colorAfter && write.depthBefore == write.depthAfter) continue;
-        write.instanceIndex = instanceIndex_;
-        write.instanceName = instance_->name;
-        write.kind = "point";
-        write.index = i < visiblePoints_.size() ? visiblePoints_[i] : static_cast<std::uint32_t>(i);
-        pixel_.otherWrites.push_back(std::move(write));
-    }
-    return stats;
+    if (!tracesPixelIn(target)) return reference_->drawPoints(points, state, target);
+    return drawOneByOneWatchingPixel(
+        points, target, request_.x, request_.y,
+        [&](std::span<const ScreenVertex> one) { return reference_->drawPoints(one, state, target); },
+        [&](std::size_t i, TracedPrimitiveWrite&& write) {
+            recordOtherWrite(std::move(write), "point",
+                             i < visiblePoints_.size() ? visiblePoints_[i] : static_cast<std::uint32_t>(i));
+        });
 }
 
 void PipelineTracer::onFrameEnd(const Framebuffer& framebuffer) {

@@ -68,6 +68,10 @@ public:
 
 private:
     bool wantsTriangle(std::uint32_t triangleIndex) const;
+    // True in pixel mode when the traced pixel lies inside `target`.
+    bool tracesPixelIn(const Framebuffer& target) const;
+    // Adds a line's or point's change of the traced pixel to the trace.
+    void recordOtherWrite(TracedPrimitiveWrite&& write, const char* kind, std::uint32_t index);
     void tracePixelBefore(const ScreenTriangle&, std::size_t journey, int piece, const DrawState&, const Framebuffer&);
     void tracePixelAfter(const DrawState&, const Framebuffer&);
     void traceTriangleBefore(const ScreenTriangle&, int piece, const DrawState&, const Framebuffer&);
