@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/raster/fixed_point.hpp>
 
 namespace rasterpipe::cli {
 
@@ -18,6 +19,14 @@ int ArgumentCursor::parsePositiveInt(const std::string& option, const std::strin
     auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (error != std::errc() || end != text.data() + text.size() || value <= 0) {
         throw InputError("", option, "expected a positive integer, got '" + text + "'");
+    }
+    return value;
+}
+
+int ArgumentCursor::parseImageDimension(const std::string& option, const std::string& text) {
+    int value = parsePositiveInt(option, text);
+    if (value > kMaxImageDimension) {
+        throw InputError("", option, "must be at most " + std::to_string(kMaxImageDimension) + ", got " + text);
     }
     return value;
 }

@@ -23,6 +23,8 @@ public:
     // Parsers for option values; each throws an InputError naming `option`.
     static int parsePositiveInt(const std::string& option, const std::string& text);
     static double parseDouble(const std::string& option, const std::string& text);
+    // A positive integer of at most kMaxImageDimension (raster/fixed_point.hpp).
+    static int parseImageDimension(const std::string& option, const std::string& text);
 
 private:
     const std::vector<std::string>& words_;

@@ -60,9 +60,9 @@ RenderCommandOptions parseRenderArguments(const Arguments& args) {
         if (word == "-o" || word == "--output") {
             o.outputPath = cursor.valueFor(word);
         } else if (word == "--width") {
-            o.width = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+            o.width = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
         } else if (word == "--height") {
-            o.height = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+            o.height = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
         } else if (word == "--samples") {
             o.samples = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
             if (!isSupportedSampleCount(*o.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
@@ -92,12 +92,6 @@ RenderCommandOptions parseRenderArguments(const Arguments& args) {
     }
     if (o.scenePath.empty()) throw InputError("", "", "no scene given (see 'rasterpipe render --help')");
     if (o.outputPath.empty()) throw InputError("", "", "no output given: use -o OUT.png");
-    for (const auto& size : {o.width, o.height}) {
-        if (size && *size > kMaxImageDimension) {
-            throw InputError("", size == o.width ? "--width" : "--height",
-                             "must be at most " + std::to_string(kMaxImageDimension));
-        }
-    }
     return o;
 }
 

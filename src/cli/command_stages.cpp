@@ -66,8 +66,8 @@ StagesOptions parseStagesArguments(const Arguments& args) {
     while (!cursor.done()) {
         std::string word = cursor.next();
         if (word == "-o" || word == "--output") o.outputDir = cursor.valueFor(word);
-        else if (word == "--width") o.width = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
-        else if (word == "--height") o.height = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+        else if (word == "--width") o.width = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
+        else if (word == "--height") o.height = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
         else if (word == "--samples") {
             o.samples = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
             if (!isSupportedSampleCount(*o.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
@@ -88,11 +88,6 @@ StagesOptions parseStagesArguments(const Arguments& args) {
     }
     if (o.scenePath.empty()) throw InputError("", "", "no scene given (see 'rasterpipe stages --help')");
     if (o.outputDir.empty()) throw InputError("", "", "no output directory given: use -o DIR");
-    for (const auto& size : {o.width, o.height}) {
-        if (size && *size > kMaxImageDimension) {
-            throw InputError("", size == o.width ? "--width" : "--height", "must be at most " + std::to_string(kMaxImageDimension));
-        }
-    }
     return o;
 }
 

@@ -68,8 +68,8 @@ TraceOptions parseTraceArguments(const Arguments& args) {
         else if (word == "--triangle") o.triangle = cursor.valueFor(word);
         else if (word == "--json") o.json = true;
         else if (word == "-o" || word == "--output") o.output = cursor.valueFor(word);
-        else if (word == "--width") o.width = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
-        else if (word == "--height") o.height = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+        else if (word == "--width") o.width = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
+        else if (word == "--height") o.height = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
         else if (word == "--samples") {
             o.samples = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
             if (!isSupportedSampleCount(*o.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
@@ -89,11 +89,6 @@ TraceOptions parseTraceArguments(const Arguments& args) {
     if (o.scenePath.empty()) throw InputError("", "", "no scene given (see 'rasterpipe trace --help')");
     if (o.pixel.has_value() == o.triangle.has_value()) {
         throw InputError("", "", "give exactly one of --pixel X,Y and --triangle MESH:PRIMITIVE:INDEX");
-    }
-    for (const auto& size : {o.width, o.height}) {
-        if (size && *size > kMaxImageDimension) {
-            throw InputError("", size == o.width ? "--width" : "--height", "must be at most " + std::to_string(kMaxImageDimension));
-        }
     }
     return o;
 }

@@ -60,6 +60,7 @@ expect_bad number-overflow "number-overflow.json: invalid JSON: number overflow"
 expect_bad absurd-sphere "objects[0].segments: must be an integer from 3 to 1024, got 4096" '{"objects": [{"primitive": "sphere", "segments": 4096}]}'
 expect_bad bad-samples-option "--samples: must be 1, 2, 4, 8 or 16" "{$good_camera}" --samples 3
 expect_bad bad-width-option "--width: expected a positive integer, got '-4'" "{$good_camera}" --width -4
+expect_bad huge-width-option "--width: must be at most 16384, got 20000" "{$good_camera}" --width 20000
 expect_bad bad-background-option "--background: expected #RRGGBB" "{$good_camera}" --background blue
 
 # A directory where the scene should be.
