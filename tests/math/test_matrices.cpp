@@ -96,3 +96,14 @@ TEST(Mat3, DeterminantInverseAndNormalMatrix) {
     EXPECT_DOUBLE_EQ(normal.x, 1.0);
     EXPECT_DOUBLE_EQ(normal.y, -0.5);
 }
+
+TEST(Vec, LengthSurvivesTinyAndHugeComponents) {
+    // √(v·v) would give 0 and ∞ here.
+    EXPECT_DOUBLE_EQ(length(Vec3d{3e-200, 4e-200, 0}), 5e-200);
+    EXPECT_DOUBLE_EQ(length(Vec3d{3e200, 0, 4e200}), 5e200);
+    Vec3d n = normalize(Vec3d{0, 1e-170, 1e-170});
+    EXPECT_NEAR(n.y, std::sqrt(0.5), 1e-15);
+    EXPECT_FLOAT_EQ(length(Vec2f{3e-30f, 4e-30f}), 5e-30f);
+    EXPECT_EQ(length(Vec4d{0, 0, 0, 0}), 0.0);
+    EXPECT_DOUBLE_EQ(length(Vec3d{1, 2, 2}), 3.0);
+}

@@ -7,8 +7,10 @@
 // Does not implement: swizzles, SIMD packing (the tiled back end may add its own types).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 namespace rasterpipe {
 
@@ -104,8 +106,29 @@ constexpr Vec3<T> cross(Vec3<T> a, Vec3<T> b) {
 template <typename T>
 constexpr T cross(Vec2<T> a, Vec2<T> b) { return a.x * b.y - a.y * b.x; }
 
+template <typename T>
+constexpr T maxAbsComponent(Vec2<T> v) { return std::max(std::abs(v.x), std::abs(v.y)); }
+template <typename T>
+constexpr T maxAbsComponent(Vec3<T> v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
+template <typename T>
+constexpr T maxAbsComponent(Vec4<T> v) {
+    return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z), std::abs(v.w)});
+}
+
+// |v|. The plain √(v·v) squares first, which underflows to 0 below about 1e-154 (double;
+// 1e-19 in float) and overflows above 1e154; those rare cases are rescaled by the largest
+// component first, so tiny rotation axes keep their direction (as std::hypot would, at a
+// fraction of its cost in the common case).
 template <typename V>
-auto length(V v) { return std::sqrt(dot(v, v)); }
+auto length(V v) {
+    using T = decltype(v.x);
+    T squared = dot(v, v);
+    if (squared >= std::numeric_limits<T>::min() && squared <= std::numeric_limits<T>::max()) return std::sqrt(squared);
+    T largest = maxAbsComponent(v);
+    if (largest == T(0) || !std::isfinite(largest)) return largest;
+    V scaled = v / largest;
+    return largest * std::sqrt(dot(scaled, scaled));
+}
 
 template <typename V>
 auto lengthSquared(V v) { return dot(v, v); }
