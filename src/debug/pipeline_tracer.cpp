@@ -47,6 +47,30 @@ const char* planeSentence(std::uint8_t outcodeAnd) {
     return "?";
 }
 
+// What `setup` does at pixel (x, y): every sample's edge values, coverage, barycentrics and
+// depth, and the edge values and barycentrics at the pixel centre. Coverage 0: no sample.
+TracedFragment traceCoverage(const TriangleSetup& setup, int x, int y, int samplesPerPixel) {
+    TracedFragment f;
+    const auto pattern = samplePattern(samplesPerPixel);
+    for (int s = 0; s < static_cast<int>(pattern.size()); ++s) {
+        TracedSample sample;
+        sample.index = s;
+        sample.offset = pattern[static_cast<std::size_t>(s)];
+        sample.position = samplePosition(x, y, sample.offset.x, sample.offset.y);
+        for (int e = 0; e < 3; ++e) sample.edgeValues[static_cast<std::size_t>(e)] = setup.edges[static_cast<std::size_t>(e)].evaluate(sample.position);
+        sample.covered = coversPoint(setup, sample.position);
+        sample.lambda = barycentricAt(setup, sample.position);
+        sample.depth = static_cast<float>(interpolateDepth(setup, sample.lambda));
+        if (sample.covered) f.coverage |= 1u << s;
+        f.samples.push_back(sample);
+    }
+    f.centre = samplePosition(x, y, 0, 0);
+    for (int e = 0; e < 3; ++e) f.centreEdgeValues[static_cast<std::size_t>(e)] = setup.edges[static_cast<std::size_t>(e)].evaluate(f.centre);
+    f.centreLambda = barycentricAt(setup, f.centre);
+    for (int i = 0; i < 3; ++i) f.centreLambdaScreen[static_cast<std::size_t>(setup.originalIndex[static_cast<std::size_t>(i)])] = f.centreLambda[static_cast<std::size_t>(i)];
+    return f;
+}
+
 }  // namespace
 
 PipelineTracer::PipelineTracer(TraceRequest request, std::string sceneName)
@@ -183,26 +207,9 @@ void PipelineTracer::onScreenTriangle(int pieceIndex, const ScreenTriangle& tria
         const TriangleSetup& setup = piece.setup;
         int x = request_.x, y = request_.y;
         if (setup.doubleArea == 0 || x < setup.minX || x > setup.maxX || y < setup.minY || y > setup.maxY) return;
-        TracedFragment f;
-        const auto pattern = samplePattern(frame_.samplesPerPixel);
-        for (int s = 0; s < static_cast<int>(pattern.size()); ++s) {
-            TracedSample sample;
-            sample.index = s;
-            sample.offset = pattern[static_cast<std::size_t>(s)];
-            sample.position = samplePosition(x, y, sample.offset.x, sample.offset.y);
-            for (int e = 0; e < 3; ++e) sample.edgeValues[static_cast<std::size_t>(e)] = setup.edges[static_cast<std::size_t>(e)].evaluate(sample.position);
-            sample.covered = coversPoint(setup, sample.position);
-            sample.lambda = barycentricAt(setup, sample.position);
-            sample.depth = static_cast<float>(interpolateDepth(setup, sample.lambda));
-            if (sample.covered) f.coverage |= 1u << s;
-            f.samples.push_back(sample);
-        }
+        TracedFragment f = traceCoverage(setup, x, y, frame_.samplesPerPixel);
         if (f.coverage == 0) return;
         f.piece = static_cast<int>(it->second.pieces.size()) - 1;
-        f.centre = samplePosition(x, y, 0, 0);
-        for (int e = 0; e < 3; ++e) f.centreEdgeValues[static_cast<std::size_t>(e)] = setup.edges[static_cast<std::size_t>(e)].evaluate(f.centre);
-        f.centreLambda = barycentricAt(setup, f.centre);
-        for (int i = 0; i < 3; ++i) f.centreLambdaScreen[static_cast<std::size_t>(setup.originalIndex[static_cast<std::size_t>(i)])] = f.centreLambda[static_cast<std::size_t>(i)];
         f.verdict = facing == Facing::Degenerate ? "culled: degenerate after snapping to the subpixel grid"
                                                  : "culled: back-facing (the material is not double-sided)";
         pixel_.fragments.push_back(std::move(f));
@@ -244,36 +251,19 @@ void PipelineTracer::tracePixelBefore(const ScreenTriangle& triangle, std::size_
     int x = request_.x, y = request_.y;
     if (x < 0 || y < 0 || x >= target.width() || y >= target.height()) return;
     if (setup.doubleArea == 0 || x < setup.minX || x > setup.maxX || y < setup.minY || y > setup.maxY) return;
-    TracedFragment f;
-    const auto pattern = samplePattern(target.samplesPerPixel());
-    float sampleDepths[kMaxSamplesPerPixel] = {};
-    for (int s = 0; s < static_cast<int>(pattern.size()); ++s) {
-        TracedSample sample;
-        sample.index = s;
-        sample.offset = pattern[static_cast<std::size_t>(s)];
-        sample.position = samplePosition(x, y, sample.offset.x, sample.offset.y);
-        for (int e = 0; e < 3; ++e) sample.edgeValues[static_cast<std::size_t>(e)] = setup.edges[static_cast<std::size_t>(e)].evaluate(sample.position);
-        sample.covered = coversPoint(setup, sample.position);
-        sample.lambda = barycentricAt(setup, sample.position);
-        sample.depth = static_cast<float>(interpolateDepth(setup, sample.lambda));
-        sample.storedDepth = target.depth(x, y, s);
-        if (sample.covered) {
-            f.coverage |= 1u << s;
-            sampleDepths[s] = sample.depth;
-        }
-        f.samples.push_back(sample);
-    }
+    TracedFragment f = traceCoverage(setup, x, y, target.samplesPerPixel());
     if (f.coverage == 0) return;
+    float sampleDepths[kMaxSamplesPerPixel] = {};
+    for (TracedSample& sample : f.samples) {
+        sample.storedDepth = target.depth(x, y, sample.index);
+        if (sample.covered) sampleDepths[sample.index] = sample.depth;
+    }
     f.passedDepth = depthTestSamples(target, x, y, f.coverage, sampleDepths, state);
     for (TracedSample& sample : f.samples) sample.passedDepth = (f.passedDepth >> sample.index) & 1u;
     f.piece = static_cast<int>(p - journey.pieces.begin());
     f.depthTest = state.depthTest;
     f.depthWrite = state.depthWrite;
     f.blended = state.blend == BlendMode::AlphaOver;
-    f.centre = samplePosition(x, y, 0, 0);
-    for (int e = 0; e < 3; ++e) f.centreEdgeValues[static_cast<std::size_t>(e)] = setup.edges[static_cast<std::size_t>(e)].evaluate(f.centre);
-    f.centreLambda = barycentricAt(setup, f.centre);
-    for (int i = 0; i < 3; ++i) f.centreLambdaScreen[static_cast<std::size_t>(setup.originalIndex[static_cast<std::size_t>(i)])] = f.centreLambda[static_cast<std::size_t>(i)];
     // Perspective-correct barycentrics relative to the input triangle: the clipped vertices'
     // weights are linear in clip space, so blend them with λᵢ/wᵢ (Heckbert & Moreton 1991).
     double sum = 0;
