@@ -9,6 +9,12 @@
 
 namespace rasterpipe::cli {
 
+bool wantsHelp(const std::vector<std::string>& words) {
+    for (const std::string& w : words)
+        if (w == "--help" || w == "-h") return true;
+    return false;
+}
+
 const std::string& ArgumentCursor::valueFor(const std::string& option) {
     if (done()) throw InputError("", option, "expects a value");
     return next();

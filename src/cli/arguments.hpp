@@ -9,6 +9,9 @@
 
 namespace rasterpipe::cli {
 
+// True when the words ask for help (--help or -h anywhere), which wins over everything else.
+bool wantsHelp(const std::vector<std::string>& words);
+
 class ArgumentCursor {
 public:
     explicit ArgumentCursor(const std::vector<std::string>& words) : words_(words) {}

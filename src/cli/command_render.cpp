@@ -98,11 +98,9 @@ RenderCommandOptions parseRenderArguments(const Arguments& args) {
 }  // namespace
 
 int runRender(const Arguments& args) {
-    for (const std::string& a : args) {
-        if (a == "--help" || a == "-h") {
-            std::cout << kRenderUsage;
-            return kExitSuccess;
-        }
+    if (wantsHelp(args)) {
+        std::cout << kRenderUsage;
+        return kExitSuccess;
     }
     RenderCommandOptions o = parseRenderArguments(args);
     std::filesystem::path scenePath = o.scenePath;

@@ -94,11 +94,9 @@ StagesOptions parseStagesArguments(const Arguments& args) {
 }  // namespace
 
 int runStages(const Arguments& args) {
-    for (const std::string& a : args) {
-        if (a == "--help" || a == "-h") {
-            std::cout << kStagesUsage;
-            return kExitSuccess;
-        }
+    if (wantsHelp(args)) {
+        std::cout << kStagesUsage;
+        return kExitSuccess;
     }
     StagesOptions o = parseStagesArguments(args);
     std::filesystem::path dir = o.outputDir;

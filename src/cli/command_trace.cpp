@@ -96,11 +96,9 @@ TraceOptions parseTraceArguments(const Arguments& args) {
 }  // namespace
 
 int runTrace(const Arguments& args) {
-    for (const std::string& a : args) {
-        if (a == "--help" || a == "-h") {
-            std::cout << kTraceUsage;
-            return kExitSuccess;
-        }
+    if (wantsHelp(args)) {
+        std::cout << kTraceUsage;
+        return kExitSuccess;
     }
     TraceOptions o = parseTraceArguments(args);
     if (o.output) {
