@@ -13,8 +13,7 @@ Facing classifyFacing(const ScreenTriangle& triangle) {
     return counterClockwiseInNdc != triangle.mirrored ? Facing::Front : Facing::Back;
 }
 
-bool cullBackFace(const ScreenTriangle& triangle, bool doubleSided) {
-    Facing facing = classifyFacing(triangle);
+bool cullBackFace(Facing facing, bool doubleSided) {
     if (facing == Facing::Degenerate) return true;
     return facing == Facing::Back && !doubleSided;
 }

@@ -81,7 +81,7 @@ void triangleStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, cons
             t.primitiveIndex = static_cast<std::uint32_t>(i);
             Facing facing = classifyFacing(t);
             t.frontFacing = facing == Facing::Front;
-            bool culled = cullBackFace(t, doubleSided);
+            bool culled = cullBackFace(facing, doubleSided);
             if (observer) observer->onScreenTriangle(k, t, facing, culled);
             if (culled) {
                 ++counts.trianglesCulled;

@@ -15,7 +15,8 @@ enum class Facing { Front, Back, Degenerate };
 
 Facing classifyFacing(const ScreenTriangle& triangle);
 
-// True when the triangle must not be drawn: degenerate, or back-facing and not double-sided.
-bool cullBackFace(const ScreenTriangle& triangle, bool doubleSided);
+// True when a triangle of this facing must not be drawn: degenerate, or back-facing and
+// not double-sided.
+bool cullBackFace(Facing facing, bool doubleSided);
 
 }  // namespace rasterpipe
