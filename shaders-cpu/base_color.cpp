@@ -20,7 +20,7 @@ Vec4f materialBaseColor(const Material& material, const FragmentInput& input) {
     if (material.baseColorTexture) {
         Vec2f uv, dx, dy;
         bindingTexcoords(material.baseColorTexture, input, uv, dx, dy);
-        Vec4f t = sampleTexture(material.baseColorTexture, uv, dx, dy);
+        Vec4f t = sampleTexture(material.baseColorTexture, uv, dx, dy, input.textureLod);
         c = Vec4f{c.x * t.x, c.y * t.y, c.z * t.z, c.w * t.w};
     }
     return c;
@@ -31,7 +31,7 @@ Vec3f materialEmission(const Material& material, const FragmentInput& input) {
     if (material.emissiveTexture) {
         Vec2f uv, dx, dy;
         bindingTexcoords(material.emissiveTexture, input, uv, dx, dy);
-        Vec4f t = sampleTexture(material.emissiveTexture, uv, dx, dy);
+        Vec4f t = sampleTexture(material.emissiveTexture, uv, dx, dy, input.textureLod);
         e = Vec3f{e.x * t.x, e.y * t.y, e.z * t.z};
     }
     return e;

@@ -37,6 +37,13 @@ int ArgumentCursor::parseImageDimension(const std::string& option, const std::st
     return value;
 }
 
+TextureLodRule ArgumentCursor::parseTextureLodRule(const std::string& option, const std::string& text) {
+    if (text == "pixel") return TextureLodRule::PerPixel;
+    if (text == "quad") return TextureLodRule::PerQuad;
+    if (text == "llvmpipe") return TextureLodRule::Llvmpipe;
+    throw InputError("", option, "expected pixel, quad or llvmpipe, got '" + text + "'");
+}
+
 double ArgumentCursor::parseDouble(const std::string& option, const std::string& text) {
     char* end = nullptr;
     double value = std::strtod(text.c_str(), &end);

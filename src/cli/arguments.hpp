@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <rasterpipe/scene/texture.hpp>
+
 namespace rasterpipe::cli {
 
 // True when the words ask for help (--help or -h anywhere), which wins over everything else.
@@ -28,6 +30,8 @@ public:
     static double parseDouble(const std::string& option, const std::string& text);
     // A positive integer of at most kMaxImageDimension (raster/fixed_point.hpp).
     static int parseImageDimension(const std::string& option, const std::string& text);
+    // --texture-lod: pixel, quad or llvmpipe.
+    static TextureLodRule parseTextureLodRule(const std::string& option, const std::string& text);
 
 private:
     const std::vector<std::string>& words_;

@@ -35,6 +35,12 @@ options:
   --precision double|float double (default) composes transforms and eye-space positions in
                            double; float rounds world positions to float, to show the
                            single-precision jitter of scenes far from the origin
+  --texture-lod pixel|quad|llvmpipe
+                           how a texture's level of detail is chosen: pixel (default) by
+                           the GL formula from each pixel's own derivatives; quad once per
+                           2x2 pixel quad from coarse differences, as GPUs do; llvmpipe as
+                           quad, with Mesa llvmpipe's log2 approximation, to compare pixel
+                           for pixel with llvmpipe (docs/scene-format.md)
   --scene N                glTF: render scene N instead of the default scene
   --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
   -q, --quiet              print nothing on success
@@ -48,6 +54,7 @@ struct RenderCommandOptions {
     std::optional<int> width, height, samples;
     std::optional<Vec4f> background;
     Precision precision = Precision::Double;
+    TextureLodRule textureLod = TextureLodRule::PerPixel;
     GltfLoadOptions gltf;
     bool quiet = false;
 };
@@ -74,6 +81,8 @@ RenderCommandOptions parseRenderArguments(const Arguments& args) {
             std::string text = cursor.valueFor(word);
             if (text != "double" && text != "float") throw InputError("", word, "expected double or float, got '" + text + "'");
             o.precision = text == "float" ? Precision::Float : Precision::Double;
+        } else if (word == "--texture-lod") {
+            o.textureLod = ArgumentCursor::parseTextureLodRule(word, cursor.valueFor(word));
         } else if (word == "--scene") {
             std::string text = cursor.valueFor(word);
             if (text == "0") o.gltf.sceneIndex = 0;
@@ -125,6 +134,7 @@ int runRender(const Arguments& args) {
 
     RenderOptions renderOptions;
     renderOptions.precision = o.precision;
+    renderOptions.textureLod = o.textureLod;
     RenderResult result = renderScene(scene, renderOptions);
     bool withAlpha = scene.background.w < 1.0f;
     writeSrgb8Image(outputPath, encodeToSrgb8(result.framebuffer.resolve(), withAlpha));

@@ -45,6 +45,7 @@ options:
   -o, --output FILE        write the report to FILE (atomically) instead of standard output
   --width W, --height H    image size, as for render
   --samples N              samples per pixel, as for render
+  --texture-lod pixel|quad|llvmpipe   texture level of detail, as for render
   --scene N, --camera N|NAME   glTF: as for render
 
 exit codes: 0 traced, 2 bad input (a pixel outside the image, no such triangle), 3 internal error
@@ -55,6 +56,7 @@ struct TraceOptions {
     std::optional<std::string> pixel, triangle;
     std::optional<std::string> output;
     std::optional<int> width, height, samples;
+    TextureLodRule textureLod = TextureLodRule::PerPixel;
     GltfLoadOptions gltf;
     bool json = false;
 };
@@ -73,6 +75,8 @@ TraceOptions parseTraceArguments(const Arguments& args) {
         else if (word == "--samples") {
             o.samples = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
             if (!isSupportedSampleCount(*o.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
+        } else if (word == "--texture-lod") {
+            o.textureLod = ArgumentCursor::parseTextureLodRule(word, cursor.valueFor(word));
         } else if (word == "--scene") {
             std::string text = cursor.valueFor(word);
             o.gltf.sceneIndex = text == "0" ? 0 : ArgumentCursor::parsePositiveInt(word, text);
@@ -134,6 +138,7 @@ int runTrace(const Arguments& args) {
     debug::PipelineTracer tracer(request, o.scenePath);
     RenderOptions options;
     options.observer = &tracer;
+    options.textureLod = o.textureLod;
     options.backend = &tracer;
     renderScene(scene, options);
 

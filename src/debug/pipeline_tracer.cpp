@@ -66,7 +66,8 @@ TracedFragment traceCoverage(const TriangleSetup& setup, int x, int y, int sampl
     }
     f.centre = samplePosition(x, y, 0, 0);
     for (int e = 0; e < 3; ++e) f.centreEdgeValues[static_cast<std::size_t>(e)] = setup.edges[static_cast<std::size_t>(e)].evaluate(f.centre);
-    f.centreLambda = barycentricAt(setup, f.centre);
+    // The barycentrics the attributes are interpolated with (of the unsnapped vertices).
+    f.centreLambda = attributeBarycentricsAt(setup, Vec2d{x + 0.5, y + 0.5});
     for (int i = 0; i < 3; ++i) f.centreLambdaScreen[static_cast<std::size_t>(setup.originalIndex[static_cast<std::size_t>(i)])] = f.centreLambda[static_cast<std::size_t>(i)];
     return f;
 }
@@ -277,7 +278,7 @@ void PipelineTracer::tracePixelBefore(const ScreenTriangle& triangle, std::size_
     readPixel(target, x, y, f.colorBefore, f.depthBefore);
     if (f.passedDepth != 0) {
         f.shaded = true;
-        f.input = fragmentInputAt(setup, triangle, x, y);
+        f.input = fragmentInputAt(setup, triangle, x, y, state.textureLod);
         f.output = state.shader->shade(f.input);
     }
     int covered = std::popcount(f.coverage), passed = std::popcount(f.passedDepth);
@@ -340,7 +341,7 @@ void PipelineTracer::traceTriangleBefore(const ScreenTriangle& triangle, int pie
             Vec4f color;
             if (visit.passedDepth != 0) {
                 visit.shaded = true;
-                FragmentOutput out = state.shader->shade(fragmentInputAt(setup, triangle, x, y));
+                FragmentOutput out = state.shader->shade(fragmentInputAt(setup, triangle, x, y, state.textureLod));
                 visit.discarded = out.discard;
                 visit.written = !out.discard;
                 color = out.color;

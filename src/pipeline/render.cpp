@@ -189,6 +189,7 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
         LambertShader lambert(material, lights);
         DrawState state;
         state.shader = material.unlit ? static_cast<const FragmentShader*>(&unlit) : &lambert;
+        state.textureLod = options.textureLod;
         if (material.alphaMode == AlphaMode::Blend) {
             state.blend = BlendMode::AlphaOver;
             state.depthWrite = false;

@@ -59,7 +59,7 @@ void ReferenceBackend::drawTriangle(const ScreenTriangle& triangle, const DrawSt
             if (passed == 0) continue;
 
             // Shade once per pixel at its centre (see fragmentInputAt).
-            FragmentInput input = fragmentInputAt(setup, triangle, x, y);
+            FragmentInput input = fragmentInputAt(setup, triangle, x, y, state.textureLod);
 
             FragmentOutput out = state.shader->shade(input);
             ++stats.fragmentsShaded;

@@ -1,6 +1,7 @@
 #include <rasterpipe/raster/triangle_setup.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace rasterpipe {
@@ -79,6 +80,23 @@ Vec3d barycentricAt(const TriangleSetup& setup, FixedPoint2 p) {
     return {l0, l1, 1.0 - l0 - l1};
 }
 
+Vec3d attributeBarycentricsAt(const TriangleSetup& setup, Vec2d p) {
+    const Vec2d& a = setup.vertices[0].position;
+    const Vec2d& b = setup.vertices[1].position;
+    const Vec2d& c = setup.vertices[2].position;
+    // Edge functions of the unsnapped triangle, in double: λ0 is the area of (p, b, c) over
+    // that of (a, b, c), and so on (same orientation as the snapped setup's edges).
+    double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    if (!(std::abs(area) > 0) || !std::isfinite(area)) {
+        FixedPoint2 q{static_cast<std::int64_t>(std::floor(p.x * kSubpixelScale)),
+                      static_cast<std::int64_t>(std::floor(p.y * kSubpixelScale))};
+        return barycentricAt(setup, q);
+    }
+    double l0 = ((b.x - p.x) * (c.y - p.y) - (b.y - p.y) * (c.x - p.x)) / area;
+    double l1 = ((c.x - p.x) * (a.y - p.y) - (c.y - p.y) * (a.x - p.x)) / area;
+    return {l0, l1, 1.0 - l0 - l1};
+}
+
 double interpolateDepth(const TriangleSetup& setup, const Vec3d& lambda) {
     double z = lambda.x * setup.vertices[0].depth + lambda.y * setup.vertices[1].depth +
                lambda.z * setup.vertices[2].depth;
@@ -116,20 +134,31 @@ void interpolateTexcoords(const TriangleSetup& setup, const Vec3d& lambda, Vec2f
     texcoord1 = {blend(kVaryingTexcoord1U), blend(kVaryingTexcoord1V)};
 }
 
-FragmentInput fragmentInputAt(const TriangleSetup& setup, const ScreenTriangle& triangle, int x, int y) {
+FragmentInput fragmentInputAt(const TriangleSetup& setup, const ScreenTriangle& triangle, int x, int y,
+                              TextureLodRule lodRule) {
+    auto centre = [](int px, int py) { return Vec2d{px + 0.5, py + 0.5}; };
     FragmentInput input;
     input.x = x;
     input.y = y;
-    input.varyings = interpolateVaryings(setup, barycentricAt(setup, samplePosition(x, y, 0, 0)));
+    input.varyings = interpolateVaryings(setup, attributeBarycentricsAt(setup, centre(x, y)));
     input.frontFacing = triangle.frontFacing;
     input.faceNormal = triangle.faceNormal;
+    input.textureLod = lodRule;
+    // The pixel the differences start from: this one, or the top-left of its 2×2 quad.
+    int ox = x, oy = y;
+    Vec2f origin0 = input.varyings.texcoord(), origin1 = input.varyings.texcoord1();
+    if (lodRule != TextureLodRule::PerPixel) {
+        ox = x & ~1;
+        oy = y & ~1;
+        if (ox != x || oy != y) interpolateTexcoords(setup, attributeBarycentricsAt(setup, centre(ox, oy)), origin0, origin1);
+    }
     Vec2f dx0, dx1, dy0, dy1;
-    interpolateTexcoords(setup, barycentricAt(setup, samplePosition(x + 1, y, 0, 0)), dx0, dx1);
-    interpolateTexcoords(setup, barycentricAt(setup, samplePosition(x, y + 1, 0, 0)), dy0, dy1);
-    input.texcoordDx = dx0 - input.varyings.texcoord();
-    input.texcoordDy = dy0 - input.varyings.texcoord();
-    input.texcoord1Dx = dx1 - input.varyings.texcoord1();
-    input.texcoord1Dy = dy1 - input.varyings.texcoord1();
+    interpolateTexcoords(setup, attributeBarycentricsAt(setup, centre(ox + 1, oy)), dx0, dx1);
+    interpolateTexcoords(setup, attributeBarycentricsAt(setup, centre(ox, oy + 1)), dy0, dy1);
+    input.texcoordDx = dx0 - origin0;
+    input.texcoordDy = dy0 - origin0;
+    input.texcoord1Dx = dx1 - origin1;
+    input.texcoord1Dy = dy1 - origin1;
     return input;
 }
 

@@ -4,7 +4,9 @@
 #include <rasterpipe/scene/texture.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace rasterpipe {
 
@@ -44,7 +46,30 @@ Vec4f sampleLevel(const TextureLevel& level, Vec2f uv, bool linear, const Textur
     return (t00 * (1 - a) + t10 * a) * (1 - b) + (t01 * (1 - a) + t11 * a) * b;
 }
 
+// Mesa gallivm's lp_build_fast_log2: the unbiased exponent plus the mantissa in [1, 2),
+// minus one, in float: exact at powers of two, otherwise below log2 x by up to 0.0861.
+float fastLog2(float x) {
+    std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
+    float exponent = static_cast<float>(static_cast<int>((bits >> 23) & 0xffu) - 128);
+    float mantissa = std::bit_cast<float>((bits & 0x7fffffu) | 0x3f800000u);
+    return exponent + mantissa;
+}
+
+// The mip level of *_MIPMAP_NEAREST: §8.14.3 takes ⌈λ + ½⌉ − 1 (ties to the finer level);
+// llvmpipe takes ⌊λ + ½⌋ = ⌊(e + 1) / 2⌋ from the unbiased exponent e of ρ² (lp_build_ilog2_sqrt).
+int nearestMipLevel(double lambda, double rhoSquared, TextureLodRule rule) {
+    if (rule != TextureLodRule::Llvmpipe) return static_cast<int>(std::ceil(lambda + 0.5)) - 1;
+    std::uint32_t bits = std::bit_cast<std::uint32_t>(static_cast<float>(rhoSquared));
+    return (static_cast<int>((bits >> 23) & 0xffu) - 126) >> 1;
+}
+
 }  // namespace
+
+double textureLevelOfDetail(double rhoSquared, TextureLodRule rule) {
+    if (!(rhoSquared > 0)) return -1.0;  // no footprint (or NaN): magnification
+    if (rule == TextureLodRule::Llvmpipe) return 0.5f * fastLog2(static_cast<float>(rhoSquared));
+    return 0.5 * std::log2(rhoSquared);  // λ = log2 ρ (eq. 8.6)
+}
 
 Vec2f applyTextureTransform(const TextureTransform& transform, Vec2f uv, bool withOffset) {
     if (!transform.present) return uv;
@@ -55,16 +80,17 @@ Vec2f applyTextureTransform(const TextureTransform& transform, Vec2f uv, bool wi
     return withOffset ? rotated + transform.offset : rotated;
 }
 
-Vec4f sampleTexture(const TextureBinding& binding, Vec2f uv, Vec2f duvdx, Vec2f duvdy) {
+Vec4f sampleTexture(const TextureBinding& binding, Vec2f uv, Vec2f duvdx, Vec2f duvdy, TextureLodRule rule) {
     if (!binding.texture || binding.texture->levels.empty()) return {1, 1, 1, 1};
     const Texture& texture = *binding.texture;
     const TextureSampler& sampler = binding.sampler;
     const TextureLevel& base = texture.levels[0];
-    // Scale factor ρ (OpenGL §8.14.1): the larger footprint of one pixel step, in texels.
-    double dx = std::hypot(duvdx.x * base.width, duvdx.y * base.height);
-    double dy = std::hypot(duvdy.x * base.width, duvdy.y * base.height);
-    double rho = std::max(dx, dy);
-    double lambda = rho > 0 ? std::log2(rho) : -1.0;
+    // Scale factor ρ (OpenGL §8.14.1, eq. 8.8): the larger footprint of one pixel step, in
+    // texels; kept squared (ρ² = max(|∂uv/∂x|², |∂uv/∂y|²)) so that no square root is taken.
+    double ax = static_cast<double>(duvdx.x) * base.width, ay = static_cast<double>(duvdx.y) * base.height;
+    double bx = static_cast<double>(duvdy.x) * base.width, by = static_cast<double>(duvdy.y) * base.height;
+    double rhoSquared = std::max(ax * ax + ay * ay, bx * bx + by * by);
+    double lambda = textureLevelOfDetail(rhoSquared, rule);
     if (lambda <= 0) {
         return sampleLevel(base, uv, sampler.magFilter != TextureFilter::Nearest, sampler);
     }
@@ -77,8 +103,7 @@ Vec4f sampleTexture(const TextureBinding& binding, Vec2f uv, Vec2f duvdx, Vec2f 
         case TextureFilter::Linear: return sampleLevel(base, uv, linearWithin, sampler);
         case TextureFilter::NearestMipmapNearest:
         case TextureFilter::LinearMipmapNearest: {
-            // §8.14.3: level ⌈λ + ½⌉ − 1 (nearest level, ties to the finer).
-            int level = std::clamp(static_cast<int>(std::ceil(lambda + 0.5)) - 1, 0, maxLevel);
+            int level = std::clamp(nearestMipLevel(lambda, rhoSquared, rule), 0, maxLevel);
             return sampleLevel(texture.levels[level], uv, linearWithin, sampler);
         }
         default: {

@@ -62,6 +62,7 @@ expect_bad bad-samples-option "--samples: must be 1, 2, 4, 8 or 16" "{$good_came
 expect_bad bad-width-option "--width: expected a positive integer, got '-4'" "{$good_camera}" --width -4
 expect_bad huge-width-option "--width: must be at most 16384, got 20000" "{$good_camera}" --width 20000
 expect_bad bad-background-option "--background: expected #RRGGBB" "{$good_camera}" --background blue
+expect_bad bad-texture-lod-option "--texture-lod: expected pixel, quad or llvmpipe, got 'gpu'" "{$good_camera}" --texture-lod gpu
 
 # A directory where the scene should be.
 cases=$((cases + 1))
@@ -87,7 +88,8 @@ fi
 
 # And the good scene does render (so the cases above fail for their own reason).
 cases=$((cases + 1))
-if "$rasterpipe" render "$work/good.json" -o "$work/good.png" -q && [ -s "$work/good.png" ]; then
+if "$rasterpipe" render "$work/good.json" -o "$work/good.png" -q && [ -s "$work/good.png" ] &&
+   "$rasterpipe" render "$work/good.json" -o "$work/good-lod.png" -q --texture-lod llvmpipe && [ -s "$work/good-lod.png" ]; then
   echo "ok   good-scene renders"
 else
   failures=$((failures + 1)); echo "FAIL good-scene did not render"

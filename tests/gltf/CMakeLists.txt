@@ -36,6 +36,12 @@ rasterpipe_add_golden_test(NAME gltf_camera_infinite SCENE scenes/gltf/cameras.g
   RENDER_ARGS ${gltf_small} --camera 2)
 rasterpipe_add_golden_test(NAME gltf_sampler_filters_large SCENE scenes/gltf/sampler_filters.gltf
   RENDER_ARGS --width 320 --height 240 --samples 1)
+# The three level-of-detail rules on strongly minified textures (scene/texture.hpp).
+rasterpipe_add_golden_test(NAME gltf_minification SCENE scenes/gltf/minification.gltf RENDER_ARGS ${gltf_small})
+rasterpipe_add_golden_test(NAME gltf_minification_quad_lod SCENE scenes/gltf/minification.gltf
+  RENDER_ARGS ${gltf_small} --texture-lod quad)
+rasterpipe_add_golden_test(NAME gltf_minification_llvmpipe_lod SCENE scenes/gltf/minification.gltf
+  RENDER_ARGS ${gltf_small} --texture-lod llvmpipe)
 rasterpipe_add_golden_test(NAME gltf_blender_like SCENE scenes/gltf/blender_like.glb RENDER_ARGS ${gltf_small})
 rasterpipe_add_golden_test(NAME gltf_auto_camera SCENE scenes/gltf/blender_like.glb RENDER_ARGS ${gltf_small} --scene 1)
 rasterpipe_add_golden_test(NAME json_gltf_include SCENE scenes/json/gltf_include.json)
@@ -46,16 +52,14 @@ rasterpipe_add_golden_test(NAME gltf_large_world_float SCENE scenes/gltf/large_w
 # The differential test against Mesa's llvmpipe (tests/gltf/gl_reference/): built when the
 # EGL and OpenGL ES 3 development files are found (Debian: libegl-dev, libgles-dev, with
 # Mesa's libegl-mesa0 and libgl1-mesa-dri at run time); otherwise one test says it is skipped.
+# Each entry: name; scene file; camera (or empty); --texture-lod rule (or empty: the default).
 #
-# Not in the list: sampler_filters.gltf agrees on 99.77 % of pixels only (measured): its
-# LINEAR-minified 1-texel checker without mipmaps differs by up to 4/255 in dark texels,
-# where llvmpipe's bilinear weights (quantized to 1/256, which GL allows) and rasterpipe's
-# float weights part; perspective_floor.gltf (a mipmapped checker floor to the horizon)
-# agrees on 92.35 % only, every difference ≤ 13/255 and in minified texels: llvmpipe takes
-# one level of detail per 2×2 quad from coarse derivatives (with 8-bit LOD fractions),
-# rasterpipe per pixel from analytic ones (quad derivatives in the reference back end were
-# measured to bring it to 95.26 %, not to 99.9 %); lit scenes (hierarchy, lights,
-# large_world_*) are not unlit.
+# Mipmapped minification is compared with `--texture-lod llvmpipe`: the level of detail is
+# implementation-defined (OpenGL 4.6 §8.14.1), and llvmpipe takes one per 2×2 quad with an
+# approximate log2. Measured at 160×120 (docs/scene-format.md, "Agreement with OpenGL"):
+# perspective_floor 92.4 % with the default rule, 100 % with llvmpipe's; minification 94.3 %
+# and 99.99 %. Lit scenes (hierarchy, lights, large_world_*) are not in the list: gl_reference
+# draws every material unlit.
 # In the list but not exact: primitive_modes agrees on 99.98 % (4 pixels of the line strip,
 # where GL's diamond-exit rule and rasterpipe's nearest-centre line rule pick differently).
 find_package(PkgConfig QUIET)
@@ -63,16 +67,19 @@ if(PkgConfig_FOUND)
   pkg_check_modules(RASTERPIPE_GLES QUIET IMPORTED_TARGET egl glesv2)
 endif()
 set(gltf_differential_scenes
-  "unlit;unlit.gltf;"
-  "primitive_modes;primitive_modes.gltf;"
-  "texture_transform;texture_transform.gltf;"
-  "sampler_wrap;sampler_wrap.gltf;"
-  "component_types;component_types.gltf;"
-  "sparse;sparse.gltf;"
-  "alpha_modes;alpha_modes.gltf;"
-  "camera_perspective;cameras.gltf;perspective"
-  "camera_orthographic;cameras.gltf;orthographic"
-  "camera_infinite;cameras.gltf;infinite")
+  "unlit;unlit.gltf;;"
+  "primitive_modes;primitive_modes.gltf;;"
+  "texture_transform;texture_transform.gltf;;"
+  "sampler_wrap;sampler_wrap.gltf;;"
+  "sampler_filters;sampler_filters.gltf;;"
+  "component_types;component_types.gltf;;"
+  "sparse;sparse.gltf;;"
+  "alpha_modes;alpha_modes.gltf;;"
+  "camera_perspective;cameras.gltf;perspective;"
+  "camera_orthographic;cameras.gltf;orthographic;"
+  "camera_infinite;cameras.gltf;infinite;"
+  "perspective_floor_llvmpipe_lod;perspective_floor.gltf;;llvmpipe"
+  "minification_llvmpipe_lod;minification.gltf;;llvmpipe")
 if(RASTERPIPE_GLES_FOUND)
   add_executable(gl_reference gl_reference/gl_reference.cpp)
   target_link_libraries(gl_reference PRIVATE rasterpipe_gltf rasterpipe_image PkgConfig::RASTERPIPE_GLES rasterpipe_warnings)
@@ -80,20 +87,24 @@ if(RASTERPIPE_GLES_FOUND)
   set(index 0)
   list(LENGTH gltf_differential_scenes n)
   while(index LESS n)
-    list(SUBLIST gltf_differential_scenes ${index} 3 triple)
-    list(GET triple 0 name)
-    list(GET triple 1 file)
-    list(GET triple 2 camera)
+    list(SUBLIST gltf_differential_scenes ${index} 4 entry)
+    list(GET entry 0 name)
+    list(GET entry 1 file)
+    list(GET entry 2 camera)
+    list(GET entry 3 lod)
     set(camera_define)
     if(NOT camera STREQUAL "")
       set(camera_define -DCAMERA=${camera})
+    endif()
+    if(NOT lod STREQUAL "")
+      list(APPEND camera_define -DTEXTURE_LOD=${lod})
     endif()
     add_test(NAME gltf.llvmpipe.${name}
       COMMAND ${CMAKE_COMMAND} -DRASTERPIPE=$<TARGET_FILE:rasterpipe> -DGL_REFERENCE=$<TARGET_FILE:gl_reference>
               -DSCENE=${PROJECT_SOURCE_DIR}/scenes/gltf/${file} -DOUTPUT=${PROJECT_BINARY_DIR}/llvmpipe/${name}
               ${camera_define} -P ${CMAKE_CURRENT_SOURCE_DIR}/gl_reference/differential-test.cmake)
     set_tests_properties(gltf.llvmpipe.${name} PROPERTIES LABELS "differential")
-    math(EXPR index "${index} + 3")
+    math(EXPR index "${index} + 4")
   endwhile()
 else()
   add_test(NAME gltf.llvmpipe.skipped

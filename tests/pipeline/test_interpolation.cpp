@@ -28,6 +28,7 @@ struct Fixture {
     Vec3d eye[3] = {{-0.8, -0.6, -2}, {3, -2, -8}, {0, 1, -3}};  // strongly receding, inside the frustum
     float u[3] = {0, 1, 0.25f};
     TriangleSetup setup;
+    ScreenTriangle triangle;
 
     Fixture() {
         Mat4d projection = perspective(kFovY, 1.0, 0.5, 50.0);
@@ -41,7 +42,8 @@ struct Fixture {
         ScreenPolygon screen = mapNdcToScreen(divideByW(clipped), Viewport{kSize, kSize});
         std::array<ScreenTriangle, kMaxPolygonTriangles> pieces;
         EXPECT_EQ(triangulatePolygon(screen, pieces), 1);
-        setup = setupTriangle(pieces[0]);
+        triangle = pieces[0];
+        setup = setupTriangle(triangle);
     }
 
     // u where the ray through pixel centre (x, y) meets the triangle's plane.
@@ -101,4 +103,66 @@ TEST(PerspectiveCorrect, DepthIsScreenLinearNdcZ) {
             EXPECT_NEAR(interpolateDepth(f.setup, barycentricAt(f.setup, centre)), expected, 1e-5);
         }
     }
+}
+
+// The shader's attributes come from the vertices as projected, not as snapped to 1/256 pixel
+// (triangle_setup.hpp): at float precision of the analytic answer, where the snapped
+// barycentrics are off by the snap (up to 1/512 pixel times ∂u/∂x).
+TEST(PerspectiveCorrect, ShaderInputFollowsTheUnsnappedVertices) {
+    Fixture f;
+    int checked = 0;
+    double worstSnapped = 0;
+    for (int y = 0; y < kSize; ++y) {
+        for (int x = 0; x < kSize; ++x) {
+            FixedPoint2 centre = samplePosition(x, y, 0, 0);
+            if (!coversPoint(f.setup, centre)) continue;
+            double expected = f.analyticU(x, y);
+            FragmentInput input = fragmentInputAt(f.setup, f.triangle, x, y);
+            // u ≤ 1 in float: 6e-8 per rounding; 1e-6 leaves room for a few.
+            EXPECT_NEAR(input.varyings.texcoord().x, expected, 1e-6) << "pixel " << x << "," << y;
+            double snapped = interpolateVaryings(f.setup, barycentricAt(f.setup, centre)).values[kVaryingTexcoordU];
+            worstSnapped = std::max(worstSnapped, std::abs(snapped - expected));
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 300);
+    EXPECT_GT(worstSnapped, 2e-6);  // the snapped barycentrics would fail the bound above
+}
+
+// PerPixel: forward differences from each pixel centre. PerQuad (and Llvmpipe): one pair of
+// coarse differences for the whole 2×2 quad, from its top-left pixel, extrapolated where the
+// neighbours are outside the triangle (GLSL dFdxCoarse, dFdyCoarse).
+TEST(PerspectiveCorrect, TextureDerivativesPerPixelAndPerQuad) {
+    Fixture f;
+    int quadsChecked = 0;
+    double largestChangeWithinAQuad = 0;
+    for (int y = 0; y < kSize; y += 2) {
+        for (int x = 0; x < kSize; x += 2) {
+            double quadDx = f.analyticU(x + 1, y) - f.analyticU(x, y);
+            double quadDy = f.analyticU(x, y + 1) - f.analyticU(x, y);
+            bool any = false;
+            for (int j = 0; j < 2; ++j) {
+                for (int i = 0; i < 2; ++i) {
+                    int px = x + i, py = y + j;
+                    if (!coversPoint(f.setup, samplePosition(px, py, 0, 0))) continue;
+                    any = true;
+                    for (TextureLodRule rule : {TextureLodRule::PerQuad, TextureLodRule::Llvmpipe}) {
+                        FragmentInput quad = fragmentInputAt(f.setup, f.triangle, px, py, rule);
+                        EXPECT_EQ(quad.textureLod, rule);
+                        EXPECT_NEAR(quad.texcoordDx.x, quadDx, 2e-6) << "pixel " << px << "," << py;
+                        EXPECT_NEAR(quad.texcoordDy.x, quadDy, 2e-6) << "pixel " << px << "," << py;
+                    }
+                    FragmentInput pixel = fragmentInputAt(f.setup, f.triangle, px, py, TextureLodRule::PerPixel);
+                    double pixelDx = f.analyticU(px + 1, py) - f.analyticU(px, py);
+                    EXPECT_NEAR(pixel.texcoordDx.x, pixelDx, 2e-6) << "pixel " << px << "," << py;
+                    EXPECT_NEAR(pixel.texcoordDy.x, f.analyticU(px, py + 1) - f.analyticU(px, py), 2e-6);
+                    largestChangeWithinAQuad = std::max(largestChangeWithinAQuad, std::abs(pixelDx - quadDx));
+                }
+            }
+            quadsChecked += any ? 1 : 0;
+        }
+    }
+    EXPECT_GT(quadsChecked, 80);
+    // The triangle recedes steeply: per-pixel derivatives do change within a quad.
+    EXPECT_GT(largestChangeWithinAQuad, 1e-4);
 }

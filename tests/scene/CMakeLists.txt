@@ -1,1 +1,4 @@
-# Tests for this area are added by the issue that owns it.
+# Texture sampling: the level-of-detail rules, mip level selection, filters.
+rasterpipe_add_unit_test(scene_tests
+  SOURCES test_texture_lod.cpp
+  LIBS rasterpipe_pipeline)

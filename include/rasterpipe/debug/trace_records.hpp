@@ -100,7 +100,7 @@ struct TracedFragment {
     int piece = 0;            // index into that journey's pieces
     FixedPoint2 centre;
     std::array<std::int64_t, 3> centreEdgeValues{};  // setup order
-    Vec3d centreLambda;          // setup order
+    Vec3d centreLambda;          // setup order; of the unsnapped vertices (attributeBarycentricsAt)
     Vec3d centreLambdaScreen;    // per vertex of the screen triangle (piece) as submitted
     Vec3d centreLambdaOriginal;  // perspective-correct, per vertex of the input triangle
     std::vector<TracedSample> samples;

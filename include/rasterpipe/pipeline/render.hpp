@@ -25,6 +25,7 @@ struct RenderOptions {
     Precision precision = Precision::Double;
     RasterBackend* backend = nullptr;  // the reference back end when null
     PipelineObserver* observer = nullptr;  // told what every stage produced (the debugger); none when null
+    TextureLodRule textureLod = TextureLodRule::PerPixel;  // texture level of detail (scene/texture.hpp)
 };
 
 struct PipelineCounts {

@@ -7,8 +7,13 @@
 //   exactly on an edge belongs to the triangle only if that edge is a top edge (horizontal,
 //   interior below) or a left edge; so triangles that share an edge never both cover, and
 //   never both miss, a sample on it;
-// - screen-linear depth (NDC z is affine in screen space) and perspective-correct attributes:
-//   a = Σ λᵢ aᵢ/wᵢ / Σ λᵢ /wᵢ (Heckbert & Moreton 1991), with λᵢ the screen barycentrics.
+// - screen-linear depth (NDC z is affine in screen space), from the snapped vertices like
+//   coverage, so that depth and coverage agree along every edge;
+// - perspective-correct attributes a = Σ λᵢ aᵢ/wᵢ / Σ λᵢ /wᵢ (Heckbert & Moreton 1991), with λᵢ
+//   the screen barycentrics of the vertices as projected, before snapping: the snap moves a
+//   vertex by up to 1/512 pixel, and a texture 1000 texels across would shift by up to two
+//   texels if the attributes followed it. GL implementations do the same (Mesa llvmpipe's
+//   triangle setup computes its attribute planes from the float positions).
 // Does not implement: traversal (reference_backend.cpp walks the bounding box; a tiled or
 // SIMD back end reuses this setup and walks differently).
 #pragma once
@@ -58,6 +63,11 @@ Vec3d barycentricAt(const TriangleSetup& setup, FixedPoint2 p);
 // Depth at screen barycentrics λ (screen-linear), clamped to [0, 1].
 double interpolateDepth(const TriangleSetup& setup, const Vec3d& lambda);
 
+// Barycentrics for attribute interpolation at pixel position p (pixels, not snapped): those
+// of the vertices as projected; a triangle that is degenerate there, but not once snapped,
+// falls back to the snapped barycentrics.
+Vec3d attributeBarycentricsAt(const TriangleSetup& setup, Vec2d p);
+
 // Perspective-correct varyings at screen barycentrics λ.
 Varyings interpolateVaryings(const TriangleSetup& setup, const Vec3d& lambda);
 
@@ -67,8 +77,11 @@ void interpolateTexcoords(const TriangleSetup& setup, const Vec3d& lambda, Vec2f
 
 // The fragment shader's input for pixel (x, y): varyings at the pixel centre (extrapolated
 // when only other samples are covered, as MSAA does without centroid sampling) and the
-// texture-coordinate derivatives by forward differences to the next pixel centres. Every
-// back end, and the tracer, builds shader inputs with this one function.
-FragmentInput fragmentInputAt(const TriangleSetup& setup, const ScreenTriangle& triangle, int x, int y);
+// texture-coordinate derivatives by `lodRule`: forward differences from this pixel centre to
+// the next (PerPixel), or from the top-left pixel of its 2×2 quad to that pixel's right and
+// lower neighbours (PerQuad, Llvmpipe). Every back end, and the tracer, builds shader inputs
+// with this one function.
+FragmentInput fragmentInputAt(const TriangleSetup& setup, const ScreenTriangle& triangle, int x, int y,
+                              TextureLodRule lodRule = TextureLodRule::PerPixel);
 
 }  // namespace rasterpipe

@@ -2,7 +2,7 @@
 //
 // Implements: a decoded texture with its mip chain in linear-light RGBA float, the sampler
 // state (wrap modes, filters), KHR_texture_transform, and sampling with a screen-space
-// footprint for mip selection.
+// footprint for mip selection, by one of three level-of-detail rules (TextureLodRule).
 // Does not implement: anisotropic filtering, compressed texture formats.
 #pragma once
 
@@ -23,6 +23,23 @@ enum class TextureFilter {
     NearestMipmapLinear,
     LinearMipmapLinear,
 };
+
+// How the level of detail λ is found (OpenGL 4.6 §8.14.1 leaves the derivatives and the
+// scale factor ρ to the implementation, within bounds):
+// - PerPixel: derivatives by forward differences from each pixel centre to the next, and
+//   λ = log2 ρ exactly, ρ the larger of the two footprint lengths (eq. 8.6–8.8). The default:
+//   the specification's formula, pixel by pixel.
+// - PerQuad: what GPUs do. One ρ for each 2×2 quad of pixels (aligned to row 0, the top),
+//   from coarse differences of the quad's top-left pixel to its right and lower neighbours
+//   (GLSL dFdxCoarse/dFdyCoarse; helper pixels outside the triangle are extrapolated), and
+//   λ = log2 ρ exactly.
+// - Llvmpipe: PerQuad, with λ as Mesa's llvmpipe computes it (gallivm lp_build_lod_selector,
+//   default settings): ½ · fast_log2(ρ²), where fast_log2(x) = exponent + mantissa − 1 is
+//   piecewise linear (exact at powers of two, up to 0.086 low in between); *_MIPMAP_NEAREST
+//   takes level ⌊log2 ρ + ½⌋ from the exponent bits of ρ² (ties to the coarser level, where
+//   §8.14.3 takes the finer), and minification starts at ρ² > 1. For pixel-for-pixel
+//   comparison with llvmpipe (tests/gltf/gl_reference).
+enum class TextureLodRule { PerPixel, PerQuad, Llvmpipe };
 
 struct TextureSampler {
     TextureWrap wrapS = TextureWrap::Repeat;
@@ -61,7 +78,12 @@ struct TextureBinding {
 // Applies the binding's texture transform to uv (and to its derivatives, without offset).
 Vec2f applyTextureTransform(const TextureTransform& transform, Vec2f uv, bool withOffset = true);
 
-// Samples `binding` at uv with screen-space derivatives duvdx, duvdy (for mip selection).
-Vec4f sampleTexture(const TextureBinding& binding, Vec2f uv, Vec2f duvdx, Vec2f duvdy);
+// Samples `binding` at uv with screen-space derivatives duvdx, duvdy (for mip selection),
+// choosing the level of detail by `rule` (the derivatives come from the same rule).
+Vec4f sampleTexture(const TextureBinding& binding, Vec2f uv, Vec2f duvdx, Vec2f duvdy,
+                    TextureLodRule rule = TextureLodRule::PerPixel);
+
+// λ by `rule` from the squared footprint lengths in texels, ρ² (exposed for the tests).
+double textureLevelOfDetail(double rhoSquared, TextureLodRule rule);
 
 }  // namespace rasterpipe
