@@ -278,7 +278,7 @@ void PipelineTracer::tracePixelBefore(const ScreenTriangle& triangle, std::size_
     readPixel(target, x, y, f.colorBefore, f.depthBefore);
     if (f.passedDepth != 0) {
         f.shaded = true;
-        f.input = fragmentInputAt(setup, triangle, x, y, state.textureLod);
+        f.input = fragmentInputAt(setup, triangle, x, y, state.textureLod, target.height());
         f.output = state.shader->shade(f.input);
     }
     int covered = std::popcount(f.coverage), passed = std::popcount(f.passedDepth);
@@ -341,7 +341,7 @@ void PipelineTracer::traceTriangleBefore(const ScreenTriangle& triangle, int pie
             Vec4f color;
             if (visit.passedDepth != 0) {
                 visit.shaded = true;
-                FragmentOutput out = state.shader->shade(fragmentInputAt(setup, triangle, x, y, state.textureLod));
+                FragmentOutput out = state.shader->shade(fragmentInputAt(setup, triangle, x, y, state.textureLod, target.height()));
                 visit.discarded = out.discard;
                 visit.written = !out.discard;
                 color = out.color;

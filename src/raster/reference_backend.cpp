@@ -59,7 +59,7 @@ void ReferenceBackend::drawTriangle(const ScreenTriangle& triangle, const DrawSt
             if (passed == 0) continue;
 
             // Shade once per pixel at its centre (see fragmentInputAt).
-            FragmentInput input = fragmentInputAt(setup, triangle, x, y, state.textureLod);
+            FragmentInput input = fragmentInputAt(setup, triangle, x, y, state.textureLod, target.height());
 
             FragmentOutput out = state.shader->shade(input);
             ++stats.fragmentsShaded;
@@ -71,6 +71,12 @@ void ReferenceBackend::drawTriangle(const ScreenTriangle& triangle, const DrawSt
             writeSamples(target, x, y, passed, sampleDepths, out.color, state);
         }
     }
+}
+
+// A position on the 1/256-pixel grid that triangles are snapped to (fixed_point.hpp).
+Vec2d snappedPosition(Vec2d p) {
+    FixedPoint2 q = snapToSubpixelGrid(p);
+    return {static_cast<double>(q.x) / kSubpixelScale, static_cast<double>(q.y) / kSubpixelScale};
 }
 
 // Shades and merges a fragment that covers every sample of pixel (x, y) at one depth.
@@ -112,7 +118,10 @@ RasterStatistics ReferenceBackend::drawLines(std::span<const ScreenLine> lines, 
                                              Framebuffer& target) {
     RasterStatistics stats;
     for (const ScreenLine& line : lines) {
-        Vec2d a = line.vertices[0].position, b = line.vertices[1].position;
+        // Endpoints on the triangles' 1/256-pixel grid, as GL implementations snap them: a
+        // line computed to lie on a pixel boundary (y = 13.9999997) then lies exactly on it,
+        // and the rule below decides, not the rounding.
+        Vec2d a = snappedPosition(line.vertices[0].position), b = snappedPosition(line.vertices[1].position);
         Vec2d d = b - a;
         bool xMajor = std::abs(d.x) >= std::abs(d.y);
         double major0 = xMajor ? a.x : a.y, major1 = xMajor ? b.x : b.y;
@@ -142,7 +151,8 @@ RasterStatistics ReferenceBackend::drawPoints(std::span<const ScreenVertex> poin
                                               Framebuffer& target) {
     RasterStatistics stats;
     for (const ScreenVertex& p : points) {
-        mergeWholePixel(target, static_cast<int>(std::floor(p.position.x)), static_cast<int>(std::floor(p.position.y)),
+        Vec2d q = snappedPosition(p.position);  // as for lines
+        mergeWholePixel(target, static_cast<int>(std::floor(q.x)), static_cast<int>(std::floor(q.y)),
                         p.depth, p.varyings, state, stats);
     }
     return stats;

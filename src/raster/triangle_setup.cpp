@@ -135,7 +135,7 @@ void interpolateTexcoords(const TriangleSetup& setup, const Vec3d& lambda, Vec2f
 }
 
 FragmentInput fragmentInputAt(const TriangleSetup& setup, const ScreenTriangle& triangle, int x, int y,
-                              TextureLodRule lodRule) {
+                              TextureLodRule lodRule, int framebufferHeight) {
     auto centre = [](int px, int py) { return Vec2d{px + 0.5, py + 0.5}; };
     FragmentInput input;
     input.x = x;
@@ -144,17 +144,21 @@ FragmentInput fragmentInputAt(const TriangleSetup& setup, const ScreenTriangle& 
     input.frontFacing = triangle.frontFacing;
     input.faceNormal = triangle.faceNormal;
     input.textureLod = lodRule;
-    // The pixel the differences start from: this one, or the top-left of its 2×2 quad.
-    int ox = x, oy = y;
+    // The pixel the differences start from, and the row of its vertical neighbour: this
+    // pixel and the next row down (PerPixel); or, for a quad, the pixel at the quad's even GL
+    // row g = height − 1 − y and even column, and the row above it (GL row g + 1).
+    int ox = x, oy = y, neighbourY = y + 1;
     Vec2f origin0 = input.varyings.texcoord(), origin1 = input.varyings.texcoord1();
     if (lodRule != TextureLodRule::PerPixel) {
+        int glRow = (framebufferHeight - 1 - y) & ~1;
         ox = x & ~1;
-        oy = y & ~1;
+        oy = framebufferHeight - 1 - glRow;
+        neighbourY = oy - 1;
         if (ox != x || oy != y) interpolateTexcoords(setup, attributeBarycentricsAt(setup, centre(ox, oy)), origin0, origin1);
     }
     Vec2f dx0, dx1, dy0, dy1;
     interpolateTexcoords(setup, attributeBarycentricsAt(setup, centre(ox + 1, oy)), dx0, dx1);
-    interpolateTexcoords(setup, attributeBarycentricsAt(setup, centre(ox, oy + 1)), dy0, dy1);
+    interpolateTexcoords(setup, attributeBarycentricsAt(setup, centre(ox, neighbourY)), dy0, dy1);
     input.texcoordDx = dx0 - origin0;
     input.texcoordDy = dy0 - origin0;
     input.texcoord1Dx = dx1 - origin1;

@@ -57,11 +57,9 @@ rasterpipe_add_golden_test(NAME gltf_large_world_float SCENE scenes/gltf/large_w
 # Mipmapped minification is compared with `--texture-lod llvmpipe`: the level of detail is
 # implementation-defined (OpenGL 4.6 §8.14.1), and llvmpipe takes one per 2×2 quad with an
 # approximate log2. Measured at 160×120 (docs/scene-format.md, "Agreement with OpenGL"):
-# perspective_floor 92.4 % with the default rule, 100 % with llvmpipe's; minification 94.3 %
-# and 99.99 %. Lit scenes (hierarchy, lights, large_world_*) are not in the list: gl_reference
+# perspective_floor 92.5 % with the default rule, 100 % with llvmpipe's; minification 94.3 %
+# and 100 %. Lit scenes (hierarchy, lights, large_world_*) are not in the list: gl_reference
 # draws every material unlit.
-# In the list but not exact: primitive_modes agrees on 99.98 % (4 pixels of the line strip,
-# where GL's diamond-exit rule and rasterpipe's nearest-centre line rule pick differently).
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(RASTERPIPE_GLES QUIET IMPORTED_TARGET egl glesv2)

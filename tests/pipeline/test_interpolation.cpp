@@ -117,7 +117,7 @@ TEST(PerspectiveCorrect, ShaderInputFollowsTheUnsnappedVertices) {
             FixedPoint2 centre = samplePosition(x, y, 0, 0);
             if (!coversPoint(f.setup, centre)) continue;
             double expected = f.analyticU(x, y);
-            FragmentInput input = fragmentInputAt(f.setup, f.triangle, x, y);
+            FragmentInput input = fragmentInputAt(f.setup, f.triangle, x, y, TextureLodRule::PerPixel, kSize);
             // u ≤ 1 in float: 6e-8 per rounding; 1e-6 leaves room for a few.
             EXPECT_NEAR(input.varyings.texcoord().x, expected, 1e-6) << "pixel " << x << "," << y;
             double snapped = interpolateVaryings(f.setup, barycentricAt(f.setup, centre)).values[kVaryingTexcoordU];
@@ -130,16 +130,17 @@ TEST(PerspectiveCorrect, ShaderInputFollowsTheUnsnappedVertices) {
 }
 
 // PerPixel: forward differences from each pixel centre. PerQuad (and Llvmpipe): one pair of
-// coarse differences for the whole 2×2 quad, from its top-left pixel, extrapolated where the
-// neighbours are outside the triangle (GLSL dFdxCoarse, dFdyCoarse).
+// coarse differences for the whole 2×2 quad, from its lower-left pixel (GL's origin is the
+// bottom-left corner; kSize is even, so quads are rows y, y + 1 for even y) to the right
+// and upper neighbours, extrapolated outside the triangle (GLSL dFdxCoarse, dFdyCoarse).
 TEST(PerspectiveCorrect, TextureDerivativesPerPixelAndPerQuad) {
     Fixture f;
     int quadsChecked = 0;
     double largestChangeWithinAQuad = 0;
     for (int y = 0; y < kSize; y += 2) {
         for (int x = 0; x < kSize; x += 2) {
-            double quadDx = f.analyticU(x + 1, y) - f.analyticU(x, y);
-            double quadDy = f.analyticU(x, y + 1) - f.analyticU(x, y);
+            double quadDx = f.analyticU(x + 1, y + 1) - f.analyticU(x, y + 1);
+            double quadDy = f.analyticU(x, y) - f.analyticU(x, y + 1);
             bool any = false;
             for (int j = 0; j < 2; ++j) {
                 for (int i = 0; i < 2; ++i) {
@@ -147,12 +148,12 @@ TEST(PerspectiveCorrect, TextureDerivativesPerPixelAndPerQuad) {
                     if (!coversPoint(f.setup, samplePosition(px, py, 0, 0))) continue;
                     any = true;
                     for (TextureLodRule rule : {TextureLodRule::PerQuad, TextureLodRule::Llvmpipe}) {
-                        FragmentInput quad = fragmentInputAt(f.setup, f.triangle, px, py, rule);
+                        FragmentInput quad = fragmentInputAt(f.setup, f.triangle, px, py, rule, kSize);
                         EXPECT_EQ(quad.textureLod, rule);
                         EXPECT_NEAR(quad.texcoordDx.x, quadDx, 2e-6) << "pixel " << px << "," << py;
                         EXPECT_NEAR(quad.texcoordDy.x, quadDy, 2e-6) << "pixel " << px << "," << py;
                     }
-                    FragmentInput pixel = fragmentInputAt(f.setup, f.triangle, px, py, TextureLodRule::PerPixel);
+                    FragmentInput pixel = fragmentInputAt(f.setup, f.triangle, px, py, TextureLodRule::PerPixel, kSize);
                     double pixelDx = f.analyticU(px + 1, py) - f.analyticU(px, py);
                     EXPECT_NEAR(pixel.texcoordDx.x, pixelDx, 2e-6) << "pixel " << px << "," << py;
                     EXPECT_NEAR(pixel.texcoordDy.x, f.analyticU(px, py + 1) - f.analyticU(px, py), 2e-6);

@@ -78,10 +78,12 @@ void interpolateTexcoords(const TriangleSetup& setup, const Vec3d& lambda, Vec2f
 // The fragment shader's input for pixel (x, y): varyings at the pixel centre (extrapolated
 // when only other samples are covered, as MSAA does without centroid sampling) and the
 // texture-coordinate derivatives by `lodRule`: forward differences from this pixel centre to
-// the next (PerPixel), or from the top-left pixel of its 2×2 quad to that pixel's right and
-// lower neighbours (PerQuad, Llvmpipe). Every back end, and the tracer, builds shader inputs
-// with this one function.
+// the next (PerPixel), or one pair for its whole 2×2 quad (PerQuad, Llvmpipe). Quads are
+// aligned to OpenGL's window origin, the bottom-left corner of the image (so the framebuffer
+// height is needed), and the differences start at the quad's pixel nearest that origin
+// (GL's quad lane 0), towards its right and upper neighbours, as llvmpipe takes them. Every
+// back end, and the tracer, builds shader inputs with this one function.
 FragmentInput fragmentInputAt(const TriangleSetup& setup, const ScreenTriangle& triangle, int x, int y,
-                              TextureLodRule lodRule = TextureLodRule::PerPixel);
+                              TextureLodRule lodRule, int framebufferHeight);
 
 }  // namespace rasterpipe

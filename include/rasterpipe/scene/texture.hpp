@@ -29,10 +29,10 @@ enum class TextureFilter {
 // - PerPixel: derivatives by forward differences from each pixel centre to the next, and
 //   λ = log2 ρ exactly, ρ the larger of the two footprint lengths (eq. 8.6–8.8). The default:
 //   the specification's formula, pixel by pixel.
-// - PerQuad: what GPUs do. One ρ for each 2×2 quad of pixels (aligned to row 0, the top),
-//   from coarse differences of the quad's top-left pixel to its right and lower neighbours
-//   (GLSL dFdxCoarse/dFdyCoarse; helper pixels outside the triangle are extrapolated), and
-//   λ = log2 ρ exactly.
+// - PerQuad: what GPUs do. One ρ for each 2×2 quad of pixels, quads aligned to OpenGL's
+//   window origin (the bottom-left corner), from coarse differences of the quad's lower-left
+//   pixel to its right and upper neighbours (GLSL dFdxCoarse/dFdyCoarse; helper pixels
+//   outside the triangle are extrapolated), and λ = log2 ρ exactly.
 // - Llvmpipe: PerQuad, with λ as Mesa's llvmpipe computes it (gallivm lp_build_lod_selector,
 //   default settings): ½ · fast_log2(ρ²), where fast_log2(x) = exponent + mantissa − 1 is
 //   piecewise linear (exact at powers of two, up to 0.086 low in between); *_MIPMAP_NEAREST

@@ -12,7 +12,8 @@
 // levels), depth-tested, blended and culled by llvmpipe. Colour goes into an RGBA32F
 // framebuffer so that llvmpipe's sRGB encoder is not part of the comparison.
 // Lines and points are drawn too (width and size 1); GL's diamond-exit rule for lines is not
-// rasterpipe's line rule, so scenes with lines are compared only where they agree.
+// rasterpipe's nearest-centre line rule, but the two pick the same pixels except at ties
+// (a line through the exact corner between pixels).
 // Does not implement: lit materials (every material is drawn unlit).
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -210,9 +211,11 @@ int main(int argc, char** argv) {
     glUseProgram(program);
 
     const Mat4d worldToEye = scene.camera.worldToEye();
-    // rasterpipe's row 0 is the top of the image; GL's is the bottom: flip y in clip space
-    // (and so the winding the culling sees).
-    Mat4d eyeToClip = scale(Vec3d{1, -1, 1}) * scene.camera.projection(static_cast<double>(width) / height);
+    // Drawn the way a GL program draws, in GL's window coordinates (row 0 at the bottom), and
+    // the rows flipped on read-back. Not by flipping y in clip space instead: that would turn
+    // GL's fill-rule ties (an edge exactly through pixel centres) and its 2×2 quads upside
+    // down relative to the picture, which a GL program does not see.
+    Mat4d eyeToClip = scene.camera.projection(static_cast<double>(width) / height);
     float projection[16];
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r) projection[c * 4 + r] = static_cast<float>(eyeToClip.m[r][c]);
@@ -302,9 +305,9 @@ int main(int argc, char** argv) {
             glEnable(GL_CULL_FACE);
             glCullFace(GL_BACK);
         }
-        // The y flip mirrors the picture, and a negative-determinant model TM mirrors it again.
+        // A negative-determinant model TM mirrors the triangles (glTF 2.0 §3.7.4).
         bool mirrored = modelToEye.upperLeft3x3().determinant() < 0;
-        glFrontFace(mirrored ? GL_CCW : GL_CW);
+        glFrontFace(mirrored ? GL_CW : GL_CCW);
         const GLenum mode = mesh.topology == Topology::Triangles ? GL_TRIANGLES
                             : mesh.topology == Topology::Lines ? GL_LINES
                                                                : GL_POINTS;
@@ -317,9 +320,13 @@ int main(int argc, char** argv) {
     image.pixels.resize(static_cast<std::size_t>(width) * height);
     std::vector<float> rgba(image.pixels.size() * 4);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba.data());
-    // With the clip-space y flip, GL's row 0 already holds the top of the picture.
-    for (std::size_t i = 0; i < image.pixels.size(); ++i)
-        image.pixels[i] = {rgba[i * 4], rgba[i * 4 + 1], rgba[i * 4 + 2], rgba[i * 4 + 3]};
+    // GL's row 0 is the bottom of the picture.
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            std::size_t from = (static_cast<std::size_t>(height - 1 - y) * width + x) * 4;
+            image.pixels[static_cast<std::size_t>(y) * width + x] = {rgba[from], rgba[from + 1], rgba[from + 2], rgba[from + 3]};
+        }
+    }
     writeSrgb8Image(outputPath, encodeToSrgb8(image, false));
     return 0;
 }
