@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include <rasterpipe/gltf/gltf_scene.hpp>
 #include <rasterpipe/math/transforms.hpp>
 #include <rasterpipe/pipeline/clip_to_frustum.hpp>
 #include <rasterpipe/pipeline/render.hpp>
@@ -77,6 +78,19 @@ void BM_RenderShowcase(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(renderScene(scene).counts.screenTrianglesDrawn);
 }
 BENCHMARK(BM_RenderShowcase)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
+
+// A mipmapped floor to the horizon at 640×480, one sample, by texture LOD rule (0 pixel,
+// 1 quad, 2 llvmpipe): what the quad rules' third texcoord interpolation per pixel costs.
+void BM_RenderTexturedFloor(benchmark::State& state) {
+    Scene scene = loadGltfScene(std::string(RASTERPIPE_SOURCE_DIR) + "/scenes/gltf/perspective_floor.gltf", {});
+    scene.width = 640;
+    scene.height = 480;
+    scene.samples = 1;
+    RenderOptions options;
+    options.textureLod = static_cast<TextureLodRule>(state.range(0));
+    for (auto _ : state) benchmark::DoNotOptimize(renderScene(scene, options).counts.screenTrianglesDrawn);
+}
+BENCHMARK(BM_RenderTexturedFloor)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -53,6 +53,19 @@ TriangleSetup setupTriangle(const ScreenTriangle& triangle) {
     std::int64_t maxX = std::max({s.snapped[0].x, s.snapped[1].x, s.snapped[2].x});
     std::int64_t minY = std::min({s.snapped[0].y, s.snapped[1].y, s.snapped[2].y});
     std::int64_t maxY = std::max({s.snapped[0].y, s.snapped[1].y, s.snapped[2].y});
+    // λ0 of the unsnapped triangle a b c at p is cross(b − p, c − p) / cross(b − a, c − a),
+    // affine in p; relative to a it is 1 + ((b.y − c.y)·p'x + (c.x − b.x)·p'y) / area, and λ1
+    // is ((c.y − a.y)·p'x + (a.x − c.x)·p'y) / area (p' = p − a): no large products cancel.
+    const Vec2d& a = s.vertices[0].position;
+    const Vec2d& b = s.vertices[1].position;
+    const Vec2d& c = s.vertices[2].position;
+    double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    if (std::abs(area) > 0 && std::isfinite(area)) {
+        s.attributeOrigin = a;
+        s.dLambda0 = Vec2d{b.y - c.y, c.x - b.x} / area;
+        s.dLambda1 = Vec2d{c.y - a.y, a.x - c.x} / area;
+        s.attributePlanesValid = true;
+    }
     s.minX = floorDiv(minX, kSubpixelScale);
     s.maxX = floorDiv(maxX, kSubpixelScale);
     s.minY = floorDiv(minY, kSubpixelScale);
@@ -81,19 +94,14 @@ Vec3d barycentricAt(const TriangleSetup& setup, FixedPoint2 p) {
 }
 
 Vec3d attributeBarycentricsAt(const TriangleSetup& setup, Vec2d p) {
-    const Vec2d& a = setup.vertices[0].position;
-    const Vec2d& b = setup.vertices[1].position;
-    const Vec2d& c = setup.vertices[2].position;
-    // Edge functions of the unsnapped triangle, in double: λ0 is the area of (p, b, c) over
-    // that of (a, b, c), and so on (same orientation as the snapped setup's edges).
-    double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-    if (!(std::abs(area) > 0) || !std::isfinite(area)) {
+    if (!setup.attributePlanesValid) {
         FixedPoint2 q{static_cast<std::int64_t>(std::floor(p.x * kSubpixelScale)),
                       static_cast<std::int64_t>(std::floor(p.y * kSubpixelScale))};
         return barycentricAt(setup, q);
     }
-    double l0 = ((b.x - p.x) * (c.y - p.y) - (b.y - p.y) * (c.x - p.x)) / area;
-    double l1 = ((c.x - p.x) * (a.y - p.y) - (c.y - p.y) * (a.x - p.x)) / area;
+    Vec2d d = p - setup.attributeOrigin;
+    double l0 = 1.0 + (setup.dLambda0.x * d.x + setup.dLambda0.y * d.y);
+    double l1 = setup.dLambda1.x * d.x + setup.dLambda1.y * d.y;
     return {l0, l1, 1.0 - l0 - l1};
 }
 

@@ -46,6 +46,11 @@ struct TriangleSetup {
     std::int64_t doubleArea = 0;  // > 0 after orientation; 0 means degenerate
     // Pixel bounding box of the snapped triangle, inclusive, before scissoring.
     int minX = 0, minY = 0, maxX = -1, maxY = -1;
+    // The attribute barycentrics (of the unsnapped vertices) as planes over the screen,
+    // relative to vertices[0]: λ0 = 1 + dLambda0 · (p − v0), λ1 = dLambda1 · (p − v0).
+    // Not valid when the unsnapped triangle is degenerate (attributePlanesValid false).
+    Vec2d attributeOrigin, dLambda0, dLambda1;
+    bool attributePlanesValid = false;
 };
 
 // Returns a setup with doubleArea == 0 for a triangle that is degenerate after snapping.
