@@ -38,9 +38,8 @@ int ArgumentCursor::parseImageDimension(const std::string& option, const std::st
 }
 
 TextureLodRule ArgumentCursor::parseTextureLodRule(const std::string& option, const std::string& text) {
-    if (text == "pixel") return TextureLodRule::PerPixel;
-    if (text == "quad") return TextureLodRule::PerQuad;
-    if (text == "llvmpipe") return TextureLodRule::Llvmpipe;
+    for (TextureLodRule rule : {TextureLodRule::PerPixel, TextureLodRule::PerQuad, TextureLodRule::Llvmpipe})
+        if (text == textureLodRuleName(rule)) return rule;
     throw InputError("", option, "expected pixel, quad or llvmpipe, got '" + text + "'");
 }
 

@@ -187,6 +187,7 @@ json jsonFragment(const TracedFragment& f, int samplesPerPixel) {
                              {"varyings", jsonVaryings(in.varyings)},
                              {"texcoord_dx", jsonVec(in.texcoordDx)},
                              {"texcoord_dy", jsonVec(in.texcoordDy)},
+                             {"texture_lod", textureLodRuleName(in.textureLod)},
                              {"front_facing", in.frontFacing},
                              {"face_normal", jsonVec(in.faceNormal)}};
         j["shader_output"] = {{"color", jsonVec(f.output.color)}, {"discard", f.output.discard}};

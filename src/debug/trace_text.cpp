@@ -186,7 +186,8 @@ std::string formatPixelTraceText(const PixelTrace& trace) {
             out << "  10 fragment shader (" << j.shader << ") input at the centre: colour " << vec(in.varyings.color()) << ", uv "
                 << vec(in.varyings.texcoord()) << ", normal " << vec(in.varyings.normal()) << ", eye position "
                 << vec(in.varyings.eyePosition()) << ", " << (in.frontFacing ? "front" : "back") << " face, duv/dx "
-                << vec(in.texcoordDx) << ", duv/dy " << vec(in.texcoordDy) << "\n";
+                << vec(in.texcoordDx) << ", duv/dy " << vec(in.texcoordDy) << " (texture LOD rule "
+                << textureLodRuleName(in.textureLod) << ")\n";
             out << "     output: colour (linear) " << vec(f.output.color) << (f.output.discard ? ", DISCARD" : "") << "\n";
         }
         out << "  => " << f.verdict << "\n";

@@ -65,6 +65,15 @@ int nearestMipLevel(double lambda, double rhoSquared, TextureLodRule rule) {
 
 }  // namespace
 
+const char* textureLodRuleName(TextureLodRule rule) {
+    switch (rule) {
+        case TextureLodRule::PerQuad: return "quad";
+        case TextureLodRule::Llvmpipe: return "llvmpipe";
+        case TextureLodRule::PerPixel:
+        default: return "pixel";
+    }
+}
+
 double textureLevelOfDetail(double rhoSquared, TextureLodRule rule) {
     if (!(rhoSquared > 0)) return -1.0;  // no footprint (or NaN): magnification
     if (rule == TextureLodRule::Llvmpipe) return 0.5f * fastLog2(static_cast<float>(rhoSquared));

@@ -41,6 +41,9 @@ enum class TextureFilter {
 //   comparison with llvmpipe (tests/gltf/gl_reference).
 enum class TextureLodRule { PerPixel, PerQuad, Llvmpipe };
 
+// "pixel", "quad", "llvmpipe": the rule's name on the command line and in traces.
+const char* textureLodRuleName(TextureLodRule rule);
+
 struct TextureSampler {
     TextureWrap wrapS = TextureWrap::Repeat;
     TextureWrap wrapT = TextureWrap::Repeat;
