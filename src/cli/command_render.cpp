@@ -35,12 +35,12 @@ options:
   --precision double|float double (default) composes transforms and eye-space positions in
                            double; float rounds world positions to float, to show the
                            single-precision jitter of scenes far from the origin
-  --texture-lod pixel|quad|llvmpipe
-                           how a texture's level of detail is chosen: pixel (default) by
-                           the GL formula from each pixel's own derivatives; quad once per
-                           2x2 pixel quad from coarse differences, as GPUs do; llvmpipe as
-                           quad, with Mesa llvmpipe's log2 approximation, to compare pixel
-                           for pixel with llvmpipe (docs/scene-format.md)
+  --texture-lod llvmpipe|quad|pixel
+                           how a texture's level of detail is chosen: llvmpipe (default)
+                           once per 2x2 pixel quad with Mesa llvmpipe's log2 approximation,
+                           so that --samples 1 renders match llvmpipe pixel for pixel; quad
+                           the same with an exact log2, as GPUs do; pixel by the GL formula
+                           from each pixel's own derivatives (docs/scene-format.md)
   --scene N                glTF: render scene N instead of the default scene
   --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
   -q, --quiet              print nothing on success
@@ -54,7 +54,7 @@ struct RenderCommandOptions {
     std::optional<int> width, height, samples;
     std::optional<Vec4f> background;
     Precision precision = Precision::Double;
-    TextureLodRule textureLod = TextureLodRule::PerPixel;
+    TextureLodRule textureLod = kDefaultTextureLodRule;
     GltfLoadOptions gltf;
     bool quiet = false;
 };

@@ -45,7 +45,7 @@ options:
   -o, --output FILE        write the report to FILE (atomically) instead of standard output
   --width W, --height H    image size, as for render
   --samples N              samples per pixel, as for render
-  --texture-lod pixel|quad|llvmpipe   texture level of detail, as for render
+  --texture-lod llvmpipe|quad|pixel   texture level of detail, as for render
   --scene N, --camera N|NAME   glTF: as for render
 
 exit codes: 0 traced, 2 bad input (a pixel outside the image, no such triangle), 3 internal error
@@ -56,7 +56,7 @@ struct TraceOptions {
     std::optional<std::string> pixel, triangle;
     std::optional<std::string> output;
     std::optional<int> width, height, samples;
-    TextureLodRule textureLod = TextureLodRule::PerPixel;
+    TextureLodRule textureLod = kDefaultTextureLodRule;
     GltfLoadOptions gltf;
     bool json = false;
 };

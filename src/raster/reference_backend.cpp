@@ -73,6 +73,13 @@ void ReferenceBackend::drawTriangle(const ScreenTriangle& triangle, const DrawSt
     }
 }
 
+// The pixel column and row a point of a line or a point primitive falls in. On a pixel
+// boundary it takes the pixel with the smaller GL window coordinate, as llvmpipe does (found
+// by comparing with it: points and vertical lines on x = k go to column k − 1, horizontal
+// lines on y = k to the row below, GL's lower window row): ⌈x⌉ − 1 and ⌊y⌋ (y down).
+int pixelColumnOf(double x) { return static_cast<int>(std::ceil(x)) - 1; }
+int pixelRowOf(double y) { return static_cast<int>(std::floor(y)); }
+
 // A position on the 1/256-pixel grid that triangles are snapped to (fixed_point.hpp).
 Vec2d snappedPosition(Vec2d p) {
     FixedPoint2 q = snapToSubpixelGrid(p);
@@ -134,7 +141,7 @@ RasterStatistics ReferenceBackend::drawLines(std::span<const ScreenLine> lines, 
         for (int i = first; i <= last; ++i) {
             double t = (i + 0.5 - major0) / length;
             double minor = xMajor ? a.y + d.y * t : a.x + d.x * t;
-            int j = static_cast<int>(std::floor(minor));
+            int j = xMajor ? pixelRowOf(minor) : pixelColumnOf(minor);
             double depth = 0;
             Varyings v = blendLineVaryings(line, t, depth);
             if (xMajor) {
@@ -152,7 +159,7 @@ RasterStatistics ReferenceBackend::drawPoints(std::span<const ScreenVertex> poin
     RasterStatistics stats;
     for (const ScreenVertex& p : points) {
         Vec2d q = snappedPosition(p.position);  // as for lines
-        mergeWholePixel(target, static_cast<int>(std::floor(q.x)), static_cast<int>(std::floor(q.y)),
+        mergeWholePixel(target, pixelColumnOf(q.x), pixelRowOf(q.y),
                         p.depth, p.varyings, state, stats);
     }
     return stats;

@@ -168,9 +168,15 @@ FragmentInput fragmentInputAt(const TriangleSetup& setup, const ScreenTriangle& 
     interpolateTexcoords(setup, attributeBarycentricsAt(setup, centre(ox + 1, oy)), dx0, dx1);
     interpolateTexcoords(setup, attributeBarycentricsAt(setup, centre(ox, neighbourY)), dy0, dy1);
     input.texcoordDx = dx0 - origin0;
-    input.texcoordDy = dy0 - origin0;
     input.texcoord1Dx = dx1 - origin1;
-    input.texcoord1Dy = dy1 - origin1;
+    // Per row downwards in the image either way (the quad's neighbour is the row above).
+    if (neighbourY > oy) {
+        input.texcoordDy = dy0 - origin0;
+        input.texcoord1Dy = dy1 - origin1;
+    } else {
+        input.texcoordDy = origin0 - dy0;
+        input.texcoord1Dy = origin1 - dy1;
+    }
     return input;
 }
 

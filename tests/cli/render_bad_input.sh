@@ -89,7 +89,7 @@ fi
 # And the good scene does render (so the cases above fail for their own reason).
 cases=$((cases + 1))
 if "$rasterpipe" render "$work/good.json" -o "$work/good.png" -q && [ -s "$work/good.png" ] &&
-   "$rasterpipe" render "$work/good.json" -o "$work/good-lod.png" -q --texture-lod llvmpipe && [ -s "$work/good-lod.png" ]; then
+   "$rasterpipe" render "$work/good.json" -o "$work/good-lod.png" -q --texture-lod pixel && [ -s "$work/good-lod.png" ]; then
   echo "ok   good-scene renders"
 else
   failures=$((failures + 1)); echo "FAIL good-scene did not render"

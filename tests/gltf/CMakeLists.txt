@@ -36,12 +36,13 @@ rasterpipe_add_golden_test(NAME gltf_camera_infinite SCENE scenes/gltf/cameras.g
   RENDER_ARGS ${gltf_small} --camera 2)
 rasterpipe_add_golden_test(NAME gltf_sampler_filters_large SCENE scenes/gltf/sampler_filters.gltf
   RENDER_ARGS --width 320 --height 240 --samples 1)
-# The three level-of-detail rules on strongly minified textures (scene/texture.hpp).
+# The three level-of-detail rules on strongly minified textures (scene/texture.hpp); the
+# default is the llvmpipe rule.
 rasterpipe_add_golden_test(NAME gltf_minification SCENE scenes/gltf/minification.gltf RENDER_ARGS ${gltf_small})
 rasterpipe_add_golden_test(NAME gltf_minification_quad_lod SCENE scenes/gltf/minification.gltf
   RENDER_ARGS ${gltf_small} --texture-lod quad)
-rasterpipe_add_golden_test(NAME gltf_minification_llvmpipe_lod SCENE scenes/gltf/minification.gltf
-  RENDER_ARGS ${gltf_small} --texture-lod llvmpipe)
+rasterpipe_add_golden_test(NAME gltf_minification_pixel_lod SCENE scenes/gltf/minification.gltf
+  RENDER_ARGS ${gltf_small} --texture-lod pixel)
 rasterpipe_add_golden_test(NAME gltf_blender_like SCENE scenes/gltf/blender_like.glb RENDER_ARGS ${gltf_small})
 rasterpipe_add_golden_test(NAME gltf_auto_camera SCENE scenes/gltf/blender_like.glb RENDER_ARGS ${gltf_small} --scene 1)
 rasterpipe_add_golden_test(NAME json_gltf_include SCENE scenes/json/gltf_include.json)
@@ -52,14 +53,13 @@ rasterpipe_add_golden_test(NAME gltf_large_world_float SCENE scenes/gltf/large_w
 # The differential test against Mesa's llvmpipe (tests/gltf/gl_reference/): built when the
 # EGL and OpenGL ES 3 development files are found (Debian: libegl-dev, libgles-dev, with
 # Mesa's libegl-mesa0 and libgl1-mesa-dri at run time); otherwise one test says it is skipped.
-# Each entry: name; scene file; camera (or empty); --texture-lod rule (or empty: the default).
-#
-# Mipmapped minification is compared with `--texture-lod llvmpipe`: the level of detail is
-# implementation-defined (OpenGL 4.6 §8.14.1), and llvmpipe takes one per 2×2 quad with an
-# approximate log2. Measured at 160×120 (docs/scene-format.md, "Agreement with OpenGL"):
-# perspective_floor 92.5 % with the default rule, 100 % with llvmpipe's; minification 94.3 %
-# and 100 %. Lit scenes (hierarchy, lights, large_world_*) are not in the list: gl_reference
-# draws every material unlit.
+# Each entry: name; scene file; camera (or empty); --texture-lod rule (or empty: the default,
+# the llvmpipe rule). Every entry renders exactly as `rasterpipe render --samples 1` does by
+# default. Measured at 160×120 (docs/scene-format.md, "Agreement with OpenGL"): 100 % for
+# every entry; with `--texture-lod pixel`, the specification's per-pixel formula, mipmapped
+# minification parts (perspective_floor 92.5 %, minification 94.3 %), which is why it is not
+# the default. Lit scenes (hierarchy, lights, large_world_*) are not in the list:
+# gl_reference draws every material unlit.
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(RASTERPIPE_GLES QUIET IMPORTED_TARGET egl glesv2)
@@ -76,8 +76,8 @@ set(gltf_differential_scenes
   "camera_perspective;cameras.gltf;perspective;"
   "camera_orthographic;cameras.gltf;orthographic;"
   "camera_infinite;cameras.gltf;infinite;"
-  "perspective_floor_llvmpipe_lod;perspective_floor.gltf;;llvmpipe"
-  "minification_llvmpipe_lod;minification.gltf;;llvmpipe")
+  "perspective_floor;perspective_floor.gltf;;"
+  "minification;minification.gltf;;")
 if(RASTERPIPE_GLES_FOUND)
   add_executable(gl_reference gl_reference/gl_reference.cpp)
   target_link_libraries(gl_reference PRIVATE rasterpipe_gltf rasterpipe_image PkgConfig::RASTERPIPE_GLES rasterpipe_warnings)

@@ -140,7 +140,7 @@ TEST(PerspectiveCorrect, TextureDerivativesPerPixelAndPerQuad) {
     for (int y = 0; y < kSize; y += 2) {
         for (int x = 0; x < kSize; x += 2) {
             double quadDx = f.analyticU(x + 1, y + 1) - f.analyticU(x, y + 1);
-            double quadDy = f.analyticU(x, y) - f.analyticU(x, y + 1);
+            double quadDy = f.analyticU(x, y + 1) - f.analyticU(x, y);  // per row down
             bool any = false;
             for (int j = 0; j < 2; ++j) {
                 for (int i = 0; i < 2; ++i) {

@@ -25,7 +25,7 @@ struct RenderOptions {
     Precision precision = Precision::Double;
     RasterBackend* backend = nullptr;  // the reference back end when null
     PipelineObserver* observer = nullptr;  // told what every stage produced (the debugger); none when null
-    TextureLodRule textureLod = TextureLodRule::PerPixel;  // texture level of detail (scene/texture.hpp)
+    TextureLodRule textureLod = kDefaultTextureLodRule;  // texture level of detail (scene/texture.hpp)
 };
 
 struct PipelineCounts {

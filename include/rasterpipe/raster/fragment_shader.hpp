@@ -14,10 +14,11 @@ namespace rasterpipe {
 struct FragmentInput {
     int x = 0, y = 0;   // the pixel
     Varyings varyings;  // at the pixel centre, perspective-correct
-    // Screen-space derivatives of TEXCOORD_0 and TEXCOORD_1 per pixel step, for mipmapping,
-    // found by `textureLod` (per pixel or per 2×2 quad); the sampler picks λ by the same rule.
+    // Screen-space derivatives of TEXCOORD_0 and TEXCOORD_1 per pixel step (right, and down
+    // the image), for mipmapping, found by `textureLod` (per pixel or per 2×2 quad); the
+    // sampler picks λ by the same rule.
     Vec2f texcoordDx, texcoordDy, texcoord1Dx, texcoord1Dy;
-    TextureLodRule textureLod = TextureLodRule::PerPixel;
+    TextureLodRule textureLod = kDefaultTextureLodRule;
     bool frontFacing = true;
     Vec3f faceNormal;   // eye space, out of the front face
 };

@@ -32,7 +32,7 @@ struct DrawState {
     bool depthTest = true;
     bool depthWrite = true;
     BlendMode blend = BlendMode::Replace;
-    TextureLodRule textureLod = TextureLodRule::PerPixel;  // how fragment inputs get their derivatives
+    TextureLodRule textureLod = kDefaultTextureLodRule;  // how fragment inputs get their derivatives
 };
 
 // A line segment in screen space (after clipping and the divide).

@@ -27,8 +27,8 @@ enum class TextureFilter {
 // How the level of detail λ is found (OpenGL 4.6 §8.14.1 leaves the derivatives and the
 // scale factor ρ to the implementation, within bounds):
 // - PerPixel: derivatives by forward differences from each pixel centre to the next, and
-//   λ = log2 ρ exactly, ρ the larger of the two footprint lengths (eq. 8.6–8.8). The default:
-//   the specification's formula, pixel by pixel.
+//   λ = log2 ρ exactly, ρ the larger of the two footprint lengths (eq. 8.6–8.8): the
+//   specification's formula, pixel by pixel, for teaching and stepping through.
 // - PerQuad: what GPUs do. One ρ for each 2×2 quad of pixels, quads aligned to OpenGL's
 //   window origin (the bottom-left corner), from coarse differences of the quad's lower-left
 //   pixel to its right and upper neighbours (GLSL dFdxCoarse/dFdyCoarse; helper pixels
@@ -37,9 +37,11 @@ enum class TextureFilter {
 //   default settings): ½ · fast_log2(ρ²), where fast_log2(x) = exponent + mantissa − 1 is
 //   piecewise linear (exact at powers of two, up to 0.086 low in between); *_MIPMAP_NEAREST
 //   takes level ⌊log2 ρ + ½⌋ from the exponent bits of ρ² (ties to the coarser level, where
-//   §8.14.3 takes the finer), and minification starts at ρ² > 1. For pixel-for-pixel
-//   comparison with llvmpipe (tests/gltf/gl_reference).
+//   §8.14.3 takes the finer), and minification starts at ρ² > 1. The default, so that a
+//   `--samples 1` render matches the reference GL implementation pixel for pixel
+//   (tests/gltf/gl_reference); every rule is within what OpenGL allows.
 enum class TextureLodRule { PerPixel, PerQuad, Llvmpipe };
+inline constexpr TextureLodRule kDefaultTextureLodRule = TextureLodRule::Llvmpipe;
 
 // "pixel", "quad", "llvmpipe": the rule's name on the command line and in traces.
 const char* textureLodRuleName(TextureLodRule rule);
@@ -84,7 +86,7 @@ Vec2f applyTextureTransform(const TextureTransform& transform, Vec2f uv, bool wi
 // Samples `binding` at uv with screen-space derivatives duvdx, duvdy (for mip selection),
 // choosing the level of detail by `rule` (the derivatives come from the same rule).
 Vec4f sampleTexture(const TextureBinding& binding, Vec2f uv, Vec2f duvdx, Vec2f duvdy,
-                    TextureLodRule rule = TextureLodRule::PerPixel);
+                    TextureLodRule rule = kDefaultTextureLodRule);
 
 // λ by `rule` from the squared footprint lengths in texels, ρ² (exposed for the tests).
 double textureLevelOfDetail(double rhoSquared, TextureLodRule rule);
