@@ -53,9 +53,8 @@ rasterpipe_add_golden_test(NAME gltf_large_world_float SCENE scenes/gltf/large_w
 # The differential test against Mesa's llvmpipe (tests/gltf/gl_reference/): built when the
 # EGL and OpenGL ES 3 development files are found (Debian: libegl-dev, libgles-dev, with
 # Mesa's libegl-mesa0 and libgl1-mesa-dri at run time); otherwise one test says it is skipped.
-# Each entry: name; scene file; camera (or empty); --texture-lod rule (or empty: the default,
-# the llvmpipe rule). Every entry renders exactly as `rasterpipe render --samples 1` does by
-# default. Measured at 160×120 (docs/scene-format.md, "Agreement with OpenGL"): 100 % for
+# Each entry: name; scene file; camera (or empty). Every entry renders exactly as
+# `rasterpipe render --samples 1` does by default (the llvmpipe texture LOD rule). Measured at 160×120 (docs/scene-format.md, "Agreement with OpenGL"): 100 % for
 # every entry; with `--texture-lod pixel`, the specification's per-pixel formula, mipmapped
 # minification parts (perspective_floor 92.5 %, minification 94.3 %), which is why it is not
 # the default. Lit scenes (hierarchy, lights, large_world_*) are not in the list:
@@ -65,19 +64,19 @@ if(PkgConfig_FOUND)
   pkg_check_modules(RASTERPIPE_GLES QUIET IMPORTED_TARGET egl glesv2)
 endif()
 set(gltf_differential_scenes
-  "unlit;unlit.gltf;;"
-  "primitive_modes;primitive_modes.gltf;;"
-  "texture_transform;texture_transform.gltf;;"
-  "sampler_wrap;sampler_wrap.gltf;;"
-  "sampler_filters;sampler_filters.gltf;;"
-  "component_types;component_types.gltf;;"
-  "sparse;sparse.gltf;;"
-  "alpha_modes;alpha_modes.gltf;;"
-  "camera_perspective;cameras.gltf;perspective;"
-  "camera_orthographic;cameras.gltf;orthographic;"
-  "camera_infinite;cameras.gltf;infinite;"
-  "perspective_floor;perspective_floor.gltf;;"
-  "minification;minification.gltf;;")
+  "unlit;unlit.gltf;"
+  "primitive_modes;primitive_modes.gltf;"
+  "texture_transform;texture_transform.gltf;"
+  "sampler_wrap;sampler_wrap.gltf;"
+  "sampler_filters;sampler_filters.gltf;"
+  "component_types;component_types.gltf;"
+  "sparse;sparse.gltf;"
+  "alpha_modes;alpha_modes.gltf;"
+  "camera_perspective;cameras.gltf;perspective"
+  "camera_orthographic;cameras.gltf;orthographic"
+  "camera_infinite;cameras.gltf;infinite"
+  "perspective_floor;perspective_floor.gltf;"
+  "minification;minification.gltf;")
 if(RASTERPIPE_GLES_FOUND)
   add_executable(gl_reference gl_reference/gl_reference.cpp)
   target_link_libraries(gl_reference PRIVATE rasterpipe_gltf rasterpipe_image PkgConfig::RASTERPIPE_GLES rasterpipe_warnings)
@@ -85,24 +84,20 @@ if(RASTERPIPE_GLES_FOUND)
   set(index 0)
   list(LENGTH gltf_differential_scenes n)
   while(index LESS n)
-    list(SUBLIST gltf_differential_scenes ${index} 4 entry)
+    list(SUBLIST gltf_differential_scenes ${index} 3 entry)
     list(GET entry 0 name)
     list(GET entry 1 file)
     list(GET entry 2 camera)
-    list(GET entry 3 lod)
     set(camera_define)
     if(NOT camera STREQUAL "")
       set(camera_define -DCAMERA=${camera})
-    endif()
-    if(NOT lod STREQUAL "")
-      list(APPEND camera_define -DTEXTURE_LOD=${lod})
     endif()
     add_test(NAME gltf.llvmpipe.${name}
       COMMAND ${CMAKE_COMMAND} -DRASTERPIPE=$<TARGET_FILE:rasterpipe> -DGL_REFERENCE=$<TARGET_FILE:gl_reference>
               -DSCENE=${PROJECT_SOURCE_DIR}/scenes/gltf/${file} -DOUTPUT=${PROJECT_BINARY_DIR}/llvmpipe/${name}
               ${camera_define} -P ${CMAKE_CURRENT_SOURCE_DIR}/gl_reference/differential-test.cmake)
     set_tests_properties(gltf.llvmpipe.${name} PROPERTIES LABELS "differential")
-    math(EXPR index "${index} + 4")
+    math(EXPR index "${index} + 3")
   endwhile()
 else()
   add_test(NAME gltf.llvmpipe.skipped

@@ -2,20 +2,14 @@
 # `rasterpipe render --samples 1` and by gl_reference on Mesa's llvmpipe; the pictures must
 # agree on at least 99.9 % of pixels, a pixel agreeing when every channel differs by at most
 # one 8-bit step (|Δ| ≤ 1/255: --fail 0.004 with FAILPERCENT 0.1).
-#   cmake -DRASTERPIPE=… -DGL_REFERENCE=… -DSCENE=… -DOUTPUT=DIR/NAME [-DCAMERA=…] [-DTEXTURE_LOD=…]
-#         -P differential-test.cmake
-# TEXTURE_LOD is rasterpipe's --texture-lod (default: the renderer's default).
+#   cmake -DRASTERPIPE=… -DGL_REFERENCE=… -DSCENE=… -DOUTPUT=DIR/NAME [-DCAMERA=…] -P differential-test.cmake
 set(size --width 160 --height 120)
 set(camera_args)
 if(DEFINED CAMERA)
   set(camera_args --camera ${CAMERA})
 endif()
-set(lod_args)
-if(DEFINED TEXTURE_LOD)
-  set(lod_args --texture-lod ${TEXTURE_LOD})
-endif()
 execute_process(COMMAND ${RASTERPIPE} render ${SCENE} -o ${OUTPUT}.rasterpipe.png ${size} --samples 1
-                        --background "#202020" ${camera_args} ${lod_args} -q
+                        --background "#202020" ${camera_args} -q
                 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "rasterpipe render failed (${rc})")
