@@ -1,5 +1,6 @@
 # One library per area; each area's CMakeLists.txt owns its own target.
 add_subdirectory(io)
+add_subdirectory(parallel)
 add_subdirectory(image)
 add_subdirectory(pipeline)
 add_subdirectory(scene)

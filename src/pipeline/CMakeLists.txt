@@ -14,10 +14,12 @@ add_library(rasterpipe_pipeline STATIC
   ${PROJECT_SOURCE_DIR}/src/raster/triangle_setup.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/output_merger.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/reference_backend.cpp
+  ${PROJECT_SOURCE_DIR}/src/raster/tiled_backend.cpp
+  ${PROJECT_SOURCE_DIR}/src/raster/backend_factory.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/camera.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/texture_sampling.cpp
   ${PROJECT_SOURCE_DIR}/shaders-cpu/base_color.cpp
   ${PROJECT_SOURCE_DIR}/shaders-cpu/unlit_shader.cpp
   ${PROJECT_SOURCE_DIR}/shaders-cpu/lambert_shader.cpp)
 target_include_directories(rasterpipe_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rasterpipe_pipeline PUBLIC rasterpipe_math rasterpipe_image PRIVATE rasterpipe_warnings)
+target_link_libraries(rasterpipe_pipeline PUBLIC rasterpipe_math rasterpipe_image rasterpipe_parallel PRIVATE rasterpipe_warnings)
