@@ -43,6 +43,19 @@ TextureLodRule ArgumentCursor::parseTextureLodRule(const std::string& option, co
     throw InputError("", option, "expected pixel, quad or llvmpipe, got '" + text + "'");
 }
 
+RasterBackendKind ArgumentCursor::parseRasterBackend(const std::string& option, const std::string& text) {
+    if (auto kind = parseRasterBackendName(text)) return *kind;
+    throw InputError("", option, "expected reference or tiled, got '" + text + "'");
+}
+
+int ArgumentCursor::parseThreadCount(const std::string& option, const std::string& text) {
+    int value = parsePositiveInt(option, text);
+    if (value > kMaxThreads) {
+        throw InputError("", option, "must be at most " + std::to_string(kMaxThreads) + ", got " + text);
+    }
+    return value;
+}
+
 double ArgumentCursor::parseDouble(const std::string& option, const std::string& text) {
     char* end = nullptr;
     double value = std::strtod(text.c_str(), &end);

@@ -7,12 +7,17 @@
 #include <string>
 #include <vector>
 
+#include <rasterpipe/raster/backend_factory.hpp>
 #include <rasterpipe/scene/texture.hpp>
 
 namespace rasterpipe::cli {
 
 // True when the words ask for help (--help or -h anywhere), which wins over everything else.
 bool wantsHelp(const std::vector<std::string>& words);
+
+// The most threads --threads accepts: far above any machine this runs on, low enough that a
+// typo cannot ask oneTBB for a million threads.
+inline constexpr int kMaxThreads = 1024;
 
 class ArgumentCursor {
 public:
@@ -32,6 +37,10 @@ public:
     static int parseImageDimension(const std::string& option, const std::string& text);
     // --texture-lod: pixel, quad or llvmpipe.
     static TextureLodRule parseTextureLodRule(const std::string& option, const std::string& text);
+    // --backend: reference or tiled (raster/backend_factory.hpp).
+    static RasterBackendKind parseRasterBackend(const std::string& option, const std::string& text);
+    // --threads: a positive integer of at most kMaxThreads.
+    static int parseThreadCount(const std::string& option, const std::string& text);
 
 private:
     const std::vector<std::string>& words_;

@@ -9,6 +9,7 @@
 #include <rasterpipe/image/color.hpp>
 #include <rasterpipe/image/png_output.hpp>
 #include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/parallel/thread_limit.hpp>
 #include <rasterpipe/pipeline/render.hpp>
 #include <rasterpipe/raster/fixed_point.hpp>
 #include <rasterpipe/raster/sample_pattern.hpp>
@@ -41,6 +42,12 @@ options:
                            so that --samples 1 renders match llvmpipe pixel for pixel; quad
                            the same with an exact log2, as GPUs do; pixel by the GL formula
                            from each pixel's own derivatives (docs/scene-format.md)
+  --backend tiled|reference
+                           the rasterizer: tiled (default) bins triangles into tiles and
+                           rasterizes them in parallel; reference walks each triangle's
+                           bounding box, one at a time: the definition the tiled one is
+                           checked against (docs/performance.md)
+  --threads N              use at most N threads (default: every core)
   --scene N                glTF: render scene N instead of the default scene
   --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
   -q, --quiet              print nothing on success
@@ -55,6 +62,8 @@ struct RenderCommandOptions {
     std::optional<Vec4f> background;
     Precision precision = Precision::Double;
     TextureLodRule textureLod = kDefaultTextureLodRule;
+    RasterBackendKind backend = kDefaultRasterBackend;
+    int threads = 0;  // every core
     GltfLoadOptions gltf;
     bool quiet = false;
 };
@@ -83,6 +92,10 @@ RenderCommandOptions parseRenderArguments(const Arguments& args) {
             o.precision = text == "float" ? Precision::Float : Precision::Double;
         } else if (word == "--texture-lod") {
             o.textureLod = ArgumentCursor::parseTextureLodRule(word, cursor.valueFor(word));
+        } else if (word == "--backend") {
+            o.backend = ArgumentCursor::parseRasterBackend(word, cursor.valueFor(word));
+        } else if (word == "--threads") {
+            o.threads = ArgumentCursor::parseThreadCount(word, cursor.valueFor(word));
         } else if (word == "--scene") {
             std::string text = cursor.valueFor(word);
             if (text == "0") o.gltf.sceneIndex = 0;
@@ -132,7 +145,9 @@ int runRender(const Arguments& args) {
     if (o.samples) scene.samples = *o.samples;
     if (o.background) scene.background = srgbToLinear(*o.background);
 
+    ThreadLimit threadLimit(o.threads);
     RenderOptions renderOptions;
+    renderOptions.backendKind = o.backend;
     renderOptions.precision = o.precision;
     renderOptions.textureLod = o.textureLod;
     RenderResult result = renderScene(scene, renderOptions);

@@ -15,5 +15,6 @@ int runOrient(const Arguments& args);   // command_orient.cpp
 int runCompare(const Arguments& args);  // command_compare.cpp
 int runTrace(const Arguments& args);    // command_trace.cpp
 int runStages(const Arguments& args);   // command_stages.cpp
+int runBench(const Arguments& args);    // command_bench.cpp
 
 }  // namespace rasterpipe::cli

@@ -28,6 +28,9 @@ commands:
   trace SCENE --pixel X,Y | --triangle MESH:PRIMITIVE:INDEX [--json]
                          follow a pixel or a triangle through every pipeline stage
   stages SCENE -o DIR    write one picture per space of the pipeline
+  bench SCENE [--frames N] [--backend B] [--threads T]
+                         render a scene N times and print its frame times on one line
+  --version              print the version
 
 exit codes: 0 success, 1 images differ (compare), 2 bad input, 3 internal error
 run 'rasterpipe COMMAND --help' for a command's options
@@ -49,6 +52,11 @@ int main(int argc, char** argv) {
         if (command == "compare") return runCompare(args);
         if (command == "trace") return runTrace(args);
         if (command == "stages") return runStages(args);
+        if (command == "bench") return runBench(args);
+        if (command == "--version" || command == "version") {
+            std::cout << "rasterpipe " << RASTERPIPE_VERSION << "\n";
+            return kExitSuccess;
+        }
         if (command == "--help" || command == "-h" || command == "help") {
             std::cout << kUsage;
             return kExitSuccess;

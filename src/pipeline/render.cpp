@@ -152,7 +152,7 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
     std::unique_ptr<RasterBackend> ownBackend;
     RasterBackend* backend = options.backend;
     if (!backend) {
-        ownBackend = makeReferenceBackend();
+        ownBackend = makeRasterBackend(options.backendKind);
         backend = ownBackend.get();
     }
     RenderResult result{Framebuffer(scene.width, scene.height, scene.samples), {}};

@@ -14,6 +14,7 @@
 
 #include <rasterpipe/image/framebuffer.hpp>
 #include <rasterpipe/pipeline/object_to_world.hpp>
+#include <rasterpipe/raster/backend_factory.hpp>
 #include <rasterpipe/raster/raster_backend.hpp>
 #include <rasterpipe/scene/scene.hpp>
 
@@ -23,7 +24,8 @@ class PipelineObserver;  // pipeline_observer.hpp
 
 struct RenderOptions {
     Precision precision = Precision::Double;
-    RasterBackend* backend = nullptr;  // the reference back end when null
+    RasterBackend* backend = nullptr;  // when null, a back end of `backendKind` made for this frame
+    RasterBackendKind backendKind = kDefaultRasterBackend;
     PipelineObserver* observer = nullptr;  // told what every stage produced (the debugger); none when null
     TextureLodRule textureLod = kDefaultTextureLodRule;  // texture level of detail (scene/texture.hpp)
 };
