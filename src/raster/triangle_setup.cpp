@@ -132,11 +132,13 @@ void interpolateTexcoords(const TriangleSetup& setup, const Vec3d& lambda, Vec2f
     double q1 = lambda.y * setup.vertices[1].inverseW;
     double q2 = lambda.z * setup.vertices[2].inverseW;
     double inverse = 1.0 / (q0 + q1 + q2);
+    q0 *= inverse;
+    q1 *= inverse;
+    q2 *= inverse;
     auto blend = [&](int slot) {
-        return static_cast<float>((q0 * setup.vertices[0].varyings.values[slot] +
-                                   q1 * setup.vertices[1].varyings.values[slot] +
-                                   q2 * setup.vertices[2].varyings.values[slot]) *
-                                  inverse);
+        return static_cast<float>(q0 * setup.vertices[0].varyings.values[slot] +
+                                  q1 * setup.vertices[1].varyings.values[slot] +
+                                  q2 * setup.vertices[2].varyings.values[slot]);
     };
     texcoord0 = {blend(kVaryingTexcoordU), blend(kVaryingTexcoordV)};
     texcoord1 = {blend(kVaryingTexcoord1U), blend(kVaryingTexcoord1V)};
