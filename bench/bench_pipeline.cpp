@@ -22,7 +22,10 @@ namespace {
 
 class FlatShader final : public FragmentShader {
 public:
-    FragmentOutput shade(const FragmentInput&) const override { return {{1, 0.5f, 0.25f, 1}, false}; }
+    VaryingMask varyingsRead() const override { return 0; }
+    void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override {
+        for (int lane = 0; lane < batch.laneCount(); ++lane) out.setColor(lane, {1, 0.5f, 0.25f, 1});
+    }
 };
 
 std::vector<ScreenTriangle> randomTriangles(int count, int size, double edge) {

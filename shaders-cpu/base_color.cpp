@@ -26,6 +26,26 @@ Vec4f materialBaseColor(const Material& material, const FragmentInput& input) {
     return c;
 }
 
+void materialBaseColors(const Material& material, const FragmentBatch& batch, FragmentBatchOutput& out) {
+    if (material.baseColorTexture) {
+        for (int lane = 0; lane < batch.laneCount(); ++lane)
+            if (batch.isLive(lane)) out.setColor(lane, materialBaseColor(material, batch.laneInput(lane)));
+        return;
+    }
+    const Vec4f factor = material.baseColorFactor;
+    const int lanes = batch.laneCount();
+    for (int c = 0; c < 4; ++c) {
+        const float* vertex = batch.varyings[kVaryingColorR + c];
+        for (int lane = 0; lane < lanes; ++lane) out.color[c][lane] = factor[c] * vertex[lane];
+    }
+}
+
+VaryingMask materialVaryingsRead(const Material& material) {
+    VaryingMask mask = kColorVaryings;
+    if (material.baseColorTexture || material.emissiveTexture) mask |= kTexcoordVaryings;
+    return mask;
+}
+
 Vec3f materialEmission(const Material& material, const FragmentInput& input) {
     Vec3f e = material.emissiveFactor;
     if (material.emissiveTexture) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <rasterpipe/raster/fragment_shader.hpp>
+#include <rasterpipe/raster/fragment_batch.hpp>
 #include <rasterpipe/scene/material.hpp>
 
 namespace rasterpipe {
@@ -13,6 +14,13 @@ void bindingTexcoords(const TextureBinding& binding, const FragmentInput& input,
                       Vec2f& duvdy);
 
 Vec4f materialBaseColor(const Material& material, const FragmentInput& input);
+
+// The base colour of every lane of `batch` into out.color (live lanes at least); a material
+// without a base colour texture takes a loop over the lanes that vectorizes.
+void materialBaseColors(const Material& material, const FragmentBatch& batch, FragmentBatchOutput& out);
+
+// The varying slots materialBaseColor and materialEmission read for `material`.
+VaryingMask materialVaryingsRead(const Material& material);
 
 Vec3f materialEmission(const Material& material, const FragmentInput& input);
 

@@ -6,9 +6,24 @@
 
 namespace rasterpipe {
 
-FragmentOutput LambertShader::shade(const FragmentInput& input) const {
-    Vec4f base = materialBaseColor(material_, input);
-    if (alphaModeDiscards(material_, base.w)) return {{}, true};
+VaryingMask LambertShader::varyingsRead() const {
+    return materialVaryingsRead(material_) | kNormalVaryings | kEyePositionVaryings;
+}
+
+void LambertShader::shade(const FragmentBatch& batch, FragmentBatchOutput& out) const {
+    materialBaseColors(material_, batch, out);
+    for (int lane = 0; lane < batch.laneCount(); ++lane) {
+        if (!batch.isLive(lane)) continue;
+        Vec4f base = out.colorOf(lane);
+        if (alphaModeDiscards(material_, base.w)) {
+            out.discardMask |= 1u << lane;
+            continue;
+        }
+        out.setColor(lane, shadeLane(batch.laneInput(lane), base));
+    }
+}
+
+Vec4f LambertShader::shadeLane(const FragmentInput& input, Vec4f base) const {
     Vec3f n = input.varyings.normal();
     n = lengthSquared(n) > 1e-12f ? normalize(n) : input.faceNormal;
     if (!input.frontFacing) n = -n;
@@ -29,9 +44,8 @@ FragmentOutput LambertShader::shade(const FragmentInput& input) const {
         }
     }
     Vec3f emission = materialEmission(material_, input);
-    return {{base.x * irradiance.x + emission.x, base.y * irradiance.y + emission.y,
-             base.z * irradiance.z + emission.z, alphaModeOutput(material_, base.w)},
-            false};
+    return {base.x * irradiance.x + emission.x, base.y * irradiance.y + emission.y, base.z * irradiance.z + emission.z,
+            alphaModeOutput(material_, base.w)};
 }
 
 }  // namespace rasterpipe

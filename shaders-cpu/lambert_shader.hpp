@@ -26,9 +26,12 @@ class LambertShader final : public FragmentShader {
 public:
     LambertShader(const Material& material, const std::vector<EyeSpaceLight>& lights)
         : material_(material), lights_(lights) {}
-    FragmentOutput shade(const FragmentInput& input) const override;
+    VaryingMask varyingsRead() const override;
+    void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
 
 private:
+    Vec4f shadeLane(const FragmentInput& input, Vec4f base) const;
+
     const Material& material_;
     const std::vector<EyeSpaceLight>& lights_;
 };

@@ -4,10 +4,19 @@
 
 namespace rasterpipe {
 
-FragmentOutput UnlitShader::shade(const FragmentInput& input) const {
-    Vec4f base = materialBaseColor(material_, input);
-    if (alphaModeDiscards(material_, base.w)) return {{}, true};
-    return {{base.x, base.y, base.z, alphaModeOutput(material_, base.w)}, false};
+VaryingMask UnlitShader::varyingsRead() const { return materialVaryingsRead(material_); }
+
+void UnlitShader::shade(const FragmentBatch& batch, FragmentBatchOutput& out) const {
+    materialBaseColors(material_, batch, out);
+    if (material_.alphaMode == AlphaMode::Opaque) {
+        for (int lane = 0; lane < batch.laneCount(); ++lane) out.color[3][lane] = 1.0f;
+        return;
+    }
+    for (int lane = 0; lane < batch.laneCount(); ++lane) {
+        float alpha = out.color[3][lane];
+        if (alphaModeDiscards(material_, alpha)) out.discardMask |= 1u << lane;
+        out.color[3][lane] = alphaModeOutput(material_, alpha);
+    }
 }
 
 }  // namespace rasterpipe

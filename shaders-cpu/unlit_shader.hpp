@@ -11,7 +11,8 @@ namespace rasterpipe {
 class UnlitShader final : public FragmentShader {
 public:
     explicit UnlitShader(const Material& material) : material_(material) {}
-    FragmentOutput shade(const FragmentInput& input) const override;
+    VaryingMask varyingsRead() const override;
+    void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
 
 private:
     const Material& material_;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <utility>
 
+#include <rasterpipe/raster/fragment_quad.hpp>
 #include <rasterpipe/raster/output_merger.hpp>
 #include <rasterpipe/raster/sample_pattern.hpp>
 #include <rasterpipe/raster/triangle_setup.hpp>
@@ -278,8 +279,7 @@ void PipelineTracer::tracePixelBefore(const ScreenTriangle& triangle, std::size_
     readPixel(target, x, y, f.colorBefore, f.depthBefore);
     if (f.passedDepth != 0) {
         f.shaded = true;
-        f.input = fragmentInputAt(setup, triangle, x, y, state.textureLod, target.height());
-        f.output = state.shader->shade(f.input);
+        f.output = shadeFragment(*state.shader, setup, triangle, x, y, state.textureLod, target.height(), &f.input);
     }
     int covered = std::popcount(f.coverage), passed = std::popcount(f.passedDepth);
     std::string ofCovered = std::to_string(passed) + " of " + std::to_string(covered) + " covered sample" + (covered == 1 ? "" : "s");
@@ -341,7 +341,7 @@ void PipelineTracer::traceTriangleBefore(const ScreenTriangle& triangle, int pie
             Vec4f color;
             if (visit.passedDepth != 0) {
                 visit.shaded = true;
-                FragmentOutput out = state.shader->shade(fragmentInputAt(setup, triangle, x, y, state.textureLod, target.height()));
+                FragmentOutput out = shadeFragment(*state.shader, setup, triangle, x, y, state.textureLod, target.height());
                 visit.discarded = out.discard;
                 visit.written = !out.discard;
                 color = out.color;

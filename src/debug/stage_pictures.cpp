@@ -237,7 +237,11 @@ void addClippedAwayParts(std::vector<FlatTriangle>& out, const ClipSpaceTriangle
 
 class OutlineShader final : public FragmentShader {
 public:
-    FragmentOutput shade(const FragmentInput& input) const override { return {input.varyings.color(), false}; }
+    VaryingMask varyingsRead() const override { return kColorVaryings; }
+    void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override {
+        for (int c = 0; c < 4; ++c)
+            for (int lane = 0; lane < batch.laneCount(); ++lane) out.color[c][lane] = batch.varyings[kVaryingColorR + c][lane];
+    }
 };
 
 std::vector<Light> worldLights(const Scene& scene) { return scene.lights.empty() ? defaultLights(scene.camera) : scene.lights; }

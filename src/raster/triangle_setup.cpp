@@ -144,37 +144,4 @@ void interpolateTexcoords(const TriangleSetup& setup, const Vec3d& lambda, Vec2f
     texcoord1 = {blend(kVaryingTexcoord1U), blend(kVaryingTexcoord1V)};
 }
 
-FragmentInput fragmentInputAt(const TriangleSetup& setup, const ScreenTriangle& triangle, int x, int y,
-                              TextureLodRule lodRule, int framebufferHeight) {
-    auto centre = [](int px, int py) { return Vec2d{px + 0.5, py + 0.5}; };
-    FragmentInput input;
-    input.x = x;
-    input.y = y;
-    input.varyings = interpolateVaryings(setup, attributeBarycentricsAt(setup, centre(x, y)));
-    input.frontFacing = triangle.frontFacing;
-    input.faceNormal = triangle.faceNormal;
-    input.textureLod = lodRule;
-    // The pixel the differences start from, and the step to its vertical neighbour: this
-    // pixel and the next row down (PerPixel); or, for a quad, the pixel at the quad's even GL
-    // row g = height − 1 − y and even column, and the row above it (GL row g + 1).
-    int ox = x, oy = y, rowStep = 1;
-    Vec2f origin0 = input.varyings.texcoord(), origin1 = input.varyings.texcoord1();
-    if (lodRule != TextureLodRule::PerPixel) {
-        int glRow = (framebufferHeight - 1 - y) & ~1;
-        ox = x & ~1;
-        oy = framebufferHeight - 1 - glRow;
-        rowStep = -1;
-        if (ox != x || oy != y) interpolateTexcoords(setup, attributeBarycentricsAt(setup, centre(ox, oy)), origin0, origin1);
-    }
-    Vec2f dx0, dx1, dy0, dy1;
-    interpolateTexcoords(setup, attributeBarycentricsAt(setup, centre(ox + 1, oy)), dx0, dx1);
-    interpolateTexcoords(setup, attributeBarycentricsAt(setup, centre(ox, oy + rowStep)), dy0, dy1);
-    input.texcoordDx = dx0 - origin0;
-    input.texcoord1Dx = dx1 - origin1;
-    // Per row downwards in the image either way (× −1 when the neighbour is the row above).
-    input.texcoordDy = (dy0 - origin0) * static_cast<float>(rowStep);
-    input.texcoord1Dy = (dy1 - origin1) * static_cast<float>(rowStep);
-    return input;
-}
-
 }  // namespace rasterpipe

@@ -27,9 +27,11 @@ inline ScreenTriangle screenTriangle(Vec2d a, Vec2d b, Vec2d c) {
 
 class CountingShader final : public FragmentShader {
 public:
-    FragmentOutput shade(const FragmentInput& input) const override {
-        ++hits[{input.x, input.y}];
-        return {{1, 1, 1, 1}, false};
+    void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override {
+        for (int lane = 0; lane < batch.laneCount(); ++lane) {
+            out.setColor(lane, {1, 1, 1, 1});
+            if (batch.isLive(lane)) ++hits[{batch.laneX(lane), batch.laneY(lane)}];
+        }
     }
     mutable std::map<std::pair<int, int>, int> hits;
 };

@@ -9,6 +9,7 @@
 #include <rasterpipe/pipeline/ndc_to_screen.hpp>
 #include <rasterpipe/pipeline/perspective_divide.hpp>
 #include <rasterpipe/pipeline/primitive_assembly.hpp>
+#include <rasterpipe/raster/fragment_quad.hpp>
 #include <rasterpipe/raster/triangle_setup.hpp>
 
 using namespace rasterpipe;

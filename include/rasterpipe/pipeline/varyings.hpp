@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 
 #include <rasterpipe/math/vec.hpp>
 
@@ -32,6 +33,19 @@ enum VaryingSlot : int {
     kVaryingTexcoord1V,
     kVaryingCount = 16,
 };
+
+// A set of slots, bit s for VaryingSlot s: what a fragment shader reads (fragment_shader.hpp).
+using VaryingMask = std::uint32_t;
+inline constexpr VaryingMask kAllVaryings = (VaryingMask{1} << kVaryingCount) - 1;
+inline constexpr VaryingMask varyingBit(VaryingSlot slot) { return VaryingMask{1} << slot; }
+inline constexpr VaryingMask kColorVaryings =
+    varyingBit(kVaryingColorR) | varyingBit(kVaryingColorG) | varyingBit(kVaryingColorB) | varyingBit(kVaryingColorA);
+inline constexpr VaryingMask kTexcoordVaryings = varyingBit(kVaryingTexcoordU) | varyingBit(kVaryingTexcoordV) |
+                                                 varyingBit(kVaryingTexcoord1U) | varyingBit(kVaryingTexcoord1V);
+inline constexpr VaryingMask kNormalVaryings =
+    varyingBit(kVaryingNormalX) | varyingBit(kVaryingNormalY) | varyingBit(kVaryingNormalZ);
+inline constexpr VaryingMask kEyePositionVaryings =
+    varyingBit(kVaryingEyePositionX) | varyingBit(kVaryingEyePositionY) | varyingBit(kVaryingEyePositionZ);
 
 struct Varyings {
     std::array<float, kVaryingCount> values{};

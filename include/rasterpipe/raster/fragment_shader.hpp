@@ -1,37 +1,40 @@
 // The contract between the rasterizer and the CPU shader programs in shaders-cpu/.
 //
-// A fragment shader receives the perspective-correct varyings at the pixel centre (shading
-// runs once per pixel and triangle, like MSAA on a GPU; coverage and depth are per sample)
-// and returns a linear-light, straight-alpha colour, or discards the fragment.
+// A fragment shader runs on a batch of fragments (fragment_batch.hpp): up to four 2×2 quads
+// of one triangle, sixteen lanes, their varyings stored slot by slot so that a loop over the
+// lanes is one SIMD loop. Shading runs once per pixel and triangle, like MSAA on a GPU
+// (coverage and depth are per sample); each lane gets the perspective-correct varyings at its
+// pixel centre and returns a linear-light, straight-alpha colour, or is discarded. Every back
+// end calls shaders only through this interface, so a shader is written once for all of them.
+//
+// Implements: the batch call, the shader's statement of which varyings it reads (a back end
+// may skip interpolating the others), and FragmentInput, one lane seen on its own (what the
+// tracer prints, and what per-lane helper functions such as materialBaseColor take).
+// Does not implement: shader-computed depth, sample-rate shading, multiple render targets.
 #pragma once
+
+#include <cstdint>
 
 #include <rasterpipe/math/vec.hpp>
 #include <rasterpipe/pipeline/varyings.hpp>
+#include <rasterpipe/raster/fragment_batch.hpp>
 #include <rasterpipe/scene/texture.hpp>
 
 namespace rasterpipe {
 
-struct FragmentInput {
-    int x = 0, y = 0;   // the pixel
-    Varyings varyings;  // at the pixel centre, perspective-correct
-    // Screen-space derivatives of TEXCOORD_0 and TEXCOORD_1 per pixel step (right, and down
-    // the image), for mipmapping, found by `textureLod` (per pixel or per 2×2 quad); the
-    // sampler picks λ by the same rule.
-    Vec2f texcoordDx, texcoordDy, texcoord1Dx, texcoord1Dy;
-    TextureLodRule textureLod = kDefaultTextureLodRule;
-    bool frontFacing = true;
-    Vec3f faceNormal;   // eye space, out of the front face
-};
-
-struct FragmentOutput {
-    Vec4f color;  // linear light, straight alpha
-    bool discard = false;
-};
-
 class FragmentShader {
 public:
     virtual ~FragmentShader() = default;
-    virtual FragmentOutput shade(const FragmentInput& input) const = 0;
+
+    // The varying slots this shader reads, a bit per VaryingSlot (varyings.hpp). A back end
+    // may leave the other slots of a batch unset; it must interpolate these exactly.
+    virtual VaryingMask varyingsRead() const { return kAllVaryings; }
+
+    // Shades every lane of `batch` whose bit is set in batch.liveMask into `out` (colour per
+    // lane, and out.discardMask). Lanes outside liveMask (helper lanes of a partly covered
+    // quad) hold extrapolated varyings; a shader may compute them, e.g. for derivatives, and
+    // their results are ignored.
+    virtual void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const = 0;
 };
 
 }  // namespace rasterpipe

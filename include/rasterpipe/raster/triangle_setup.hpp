@@ -23,7 +23,7 @@
 
 #include <rasterpipe/pipeline/primitive_assembly.hpp>
 #include <rasterpipe/raster/fixed_point.hpp>
-#include <rasterpipe/raster/fragment_shader.hpp>
+#include <rasterpipe/pipeline/varyings.hpp>
 
 namespace rasterpipe {
 
@@ -79,16 +79,5 @@ Varyings interpolateVaryings(const TriangleSetup& setup, const Vec3d& lambda);
 // Perspective-correct TEXCOORD_0 and TEXCOORD_1 at λ (cheaper than all the varyings; used
 // for the screen-space derivatives).
 void interpolateTexcoords(const TriangleSetup& setup, const Vec3d& lambda, Vec2f& texcoord0, Vec2f& texcoord1);
-
-// The fragment shader's input for pixel (x, y): varyings at the pixel centre (extrapolated
-// when only other samples are covered, as MSAA does without centroid sampling) and the
-// texture-coordinate derivatives by `lodRule`: forward differences from this pixel centre to
-// the next (PerPixel), or one pair for its whole 2×2 quad (PerQuad, Llvmpipe). Quads are
-// aligned to OpenGL's window origin, the bottom-left corner of the image (so the framebuffer
-// height is needed), and the differences start at the quad's pixel nearest that origin
-// (GL's quad lane 0), towards its right and upper neighbours, as llvmpipe takes them. Every
-// back end, and the tracer, builds shader inputs with this one function.
-FragmentInput fragmentInputAt(const TriangleSetup& setup, const ScreenTriangle& triangle, int x, int y,
-                              TextureLodRule lodRule, int framebufferHeight);
 
 }  // namespace rasterpipe
