@@ -2,8 +2,6 @@
 
 namespace rasterpipe {
 
-std::unique_ptr<RasterBackend> makeTiledBackend();  // tiled_backend.cpp
-
 const char* rasterBackendName(RasterBackendKind kind) {
     return kind == RasterBackendKind::Reference ? "reference" : "tiled";
 }

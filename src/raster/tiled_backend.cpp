@@ -1,8 +1,279 @@
-// Placeholder while the tiled back end is written: it draws with the reference back end.
+// The tiled back end: triangles set up in parallel, binned into screen tiles, and the tiles
+// rasterized in parallel, each walking its triangles in submission order; inside a tile,
+// hierarchical edge tests (whole 8×8 blocks rejected or accepted at once), the depth test
+// before shading, and fragment shading in batches of 2×2 quads (fragment_batch.hpp).
+//
+// Exactness: coverage, depth and every shader input are computed by the same functions as in
+// the reference back end (coversPoint, barycentricAt, interpolateDepth, fragment_quad.hpp),
+// on the same integers and doubles, and each pixel's fragments are merged in the same order;
+// so the framebuffer is bit-identical to the reference back end's, for any thread count.
+// What runs in parallel never shares a pixel: a tile belongs to one task at a time.
+//
+// Does not implement: tile-local framebuffer storage (tiles write the shared Framebuffer
+// directly), hierarchical depth (a tile's depth range), deferred flushing across draw calls
+// (each drawTriangles call bins and rasterizes its own triangles before returning).
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <rasterpipe/raster/backend_factory.hpp>
+#include <rasterpipe/raster/fragment_quad.hpp>
+#include <rasterpipe/raster/line_point_rasterizer.hpp>
+#include <rasterpipe/raster/output_merger.hpp>
+#include <rasterpipe/raster/sample_pattern.hpp>
+#include <rasterpipe/raster/triangle_setup.hpp>
 
 namespace rasterpipe {
 
-std::unique_ptr<RasterBackend> makeTiledBackend() { return makeReferenceBackend(); }
+namespace {
+
+constexpr int kTileSize = 64;             // pixels; a tile's colour and depth fit in L2 at 16 samples
+constexpr int kBlockSize = 8;             // pixels; the unit of trivial reject and accept inside a tile
+constexpr std::size_t kTrianglesPerChunk = std::size_t{1} << 14;  // set up, binned, drawn together
+constexpr int kBinningSlices = 16;        // a chunk is binned in this many fixed slices (any thread count)
+constexpr std::size_t kSetupGrain = 256;  // triangles per setup task
+
+// A pixel rectangle, inclusive.
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+    bool empty() const { return x1 < x0 || y1 < y0; }
+};
+
+PixelRect intersect(const PixelRect& a, const PixelRect& b) {
+    return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+}
+
+// Tiles cover the image on the 2×2 quad grid of fragment_batch.hpp: quads are aligned to GL's
+// window origin at the bottom, so with an odd image height the quads (and the tiles) start at
+// image row −1. A quad then never straddles two tiles.
+struct TileGrid {
+    int width = 0, height = 0;
+    int originY = 0;  // image row of the first tile's top: 0, or −1 for an odd height
+    int columns = 0, rows = 0;
+
+    TileGrid(int w, int h) : width(w), height(h), originY(-(h & 1)) {
+        columns = (w + kTileSize - 1) / kTileSize;
+        rows = (h - originY + kTileSize - 1) / kTileSize;
+    }
+    int count() const { return columns * rows; }
+    int columnOf(int x) const { return x / kTileSize; }
+    int rowOf(int y) const { return (y - originY) / kTileSize; }
+    PixelRect rect(int tile) const {
+        int tx = tile % columns, ty = tile / columns;
+        return {tx * kTileSize, originY + ty * kTileSize, tx * kTileSize + kTileSize - 1,
+                originY + ty * kTileSize + kTileSize - 1};
+    }
+};
+
+// The box that holds every sample position of pixels x0 … x1 (fixed point), for the trivial
+// tests: an edge function is affine, so its extremes over the box are at the corners.
+struct SampleBounds {
+    std::int64_t minDx = 0, maxDx = 0, minDy = 0, maxDy = 0;  // from the pixel centre
+
+    explicit SampleBounds(std::span<const SampleOffset> pattern) {
+        constexpr std::int64_t kUnitsPerOffset = kSubpixelScale / kSamplePatternUnitsPerPixel;
+        minDx = maxDx = pattern[0].x * kUnitsPerOffset;
+        minDy = maxDy = pattern[0].y * kUnitsPerOffset;
+        for (const SampleOffset& o : pattern) {
+            minDx = std::min<std::int64_t>(minDx, o.x * kUnitsPerOffset);
+            maxDx = std::max<std::int64_t>(maxDx, o.x * kUnitsPerOffset);
+            minDy = std::min<std::int64_t>(minDy, o.y * kUnitsPerOffset);
+            maxDy = std::max<std::int64_t>(maxDy, o.y * kUnitsPerOffset);
+        }
+    }
+};
+
+enum class BlockCoverage { None, Partial, Full };
+
+// Whether every sample of the pixels in `r` is outside one edge (None), inside all three
+// (Full), or neither (Partial), by the fill rule of coversPoint.
+BlockCoverage classifyBlock(const TriangleSetup& setup, const PixelRect& r, const SampleBounds& bounds) {
+    const FixedPoint2 lo{r.x0 * kSubpixelScale + kSubpixelHalf + bounds.minDx,
+                         r.y0 * kSubpixelScale + kSubpixelHalf + bounds.minDy};
+    const FixedPoint2 hi{r.x1 * kSubpixelScale + kSubpixelHalf + bounds.maxDx,
+                         r.y1 * kSubpixelScale + kSubpixelHalf + bounds.maxDy};
+    bool full = true;
+    for (const EdgeFunction& e : setup.edges) {
+        std::int64_t a = e.evaluate(lo), b = e.evaluate({hi.x, lo.y});
+        std::int64_t c = e.evaluate({lo.x, hi.y}), d = e.evaluate(hi);
+        std::int64_t low = std::min({a, b, c, d}) + e.bias, high = std::max({a, b, c, d}) + e.bias;
+        if (high < 0) return BlockCoverage::None;
+        if (low < 0) full = false;
+    }
+    return full ? BlockCoverage::Full : BlockCoverage::Partial;
+}
+
+// A batch being filled, with what the output merger needs for each of its lanes.
+struct PendingBatch {
+    FragmentBatch batch;
+    FragmentBatchOutput output;
+    std::uint32_t passed[kMaxBatchLanes] = {};                   // samples that passed depth
+    float depths[kMaxBatchLanes][kMaxSamplesPerPixel] = {};      // their depths
+};
+
+class TiledBackend final : public RasterBackend {
+public:
+    const char* name() const override { return "tiled"; }
+
+    RasterStatistics drawTriangles(std::span<const ScreenTriangle> triangles, const DrawState& state,
+                                   Framebuffer& target) override;
+    RasterStatistics drawLines(std::span<const ScreenLine> lines, const DrawState& state, Framebuffer& target) override {
+        return rasterizeLines(lines, state, target);
+    }
+    RasterStatistics drawPoints(std::span<const ScreenVertex> points, const DrawState& state,
+                                Framebuffer& target) override {
+        return rasterizePoints(points, state, target);
+    }
+
+private:
+    void setUpChunk(std::span<const ScreenTriangle> chunk);
+    void binChunk(std::size_t count, const TileGrid& grid);
+    void drawTile(int tile, std::span<const ScreenTriangle> chunk, const TileGrid& grid, const DrawState& state,
+                  Framebuffer& target, RasterStatistics& stats) const;
+
+    // Reused from call to call: no allocation per triangle once they have grown.
+    std::vector<TriangleSetup> setups_;
+    std::vector<std::vector<std::uint32_t>> bins_;  // [slice · tiles + tile]: indices into the chunk
+    std::vector<RasterStatistics> tileStatistics_;
+};
+
+void TiledBackend::setUpChunk(std::span<const ScreenTriangle> chunk) {
+    setups_.resize(chunk.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunk.size(), kSetupGrain),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t i = range.begin(); i != range.end(); ++i) setups_[i] = setupTriangle(chunk[i]);
+                      });
+}
+
+// Each slice of the chunk appends its triangles, in order, to its own list per tile; a tile
+// then reads slice 0's list, slice 1's, …: submission order, whatever ran where.
+void TiledBackend::binChunk(std::size_t count, const TileGrid& grid) {
+    const int tiles = grid.count();
+    bins_.resize(static_cast<std::size_t>(kBinningSlices) * tiles);
+    const PixelRect image{0, 0, grid.width - 1, grid.height - 1};
+    tbb::parallel_for(0, kBinningSlices, [&](int slice) {
+        std::vector<std::uint32_t>* bins = &bins_[static_cast<std::size_t>(slice) * tiles];
+        for (int t = 0; t < tiles; ++t) bins[t].clear();
+        std::size_t begin = count * slice / kBinningSlices, end = count * (slice + 1) / kBinningSlices;
+        for (std::size_t i = begin; i < end; ++i) {
+            const TriangleSetup& s = setups_[i];
+            if (s.doubleArea == 0) continue;
+            PixelRect box = intersect({s.minX, s.minY, s.maxX, s.maxY}, image);
+            if (box.empty()) continue;
+            for (int ty = grid.rowOf(box.y0); ty <= grid.rowOf(box.y1); ++ty)
+                for (int tx = grid.columnOf(box.x0); tx <= grid.columnOf(box.x1); ++tx)
+                    bins[ty * grid.columns + tx].push_back(static_cast<std::uint32_t>(i));
+        }
+    });
+}
+
+// Shades the batch and merges its live lanes into the framebuffer.
+void flushBatch(PendingBatch& pending, const DrawState& state, Framebuffer& target, RasterStatistics& stats) {
+    FragmentBatch& batch = pending.batch;
+    if (batch.quadCount == 0) return;
+    pending.output.discardMask = 0;
+    state.shader->shade(batch, pending.output);
+    for (std::uint32_t live = batch.liveMask; live != 0; live &= live - 1) {
+        int lane = std::countr_zero(live);
+        ++stats.fragmentsShaded;
+        if ((pending.output.discardMask >> lane) & 1u) {
+            ++stats.fragmentsDiscarded;
+            continue;
+        }
+        stats.samplesPassedDepth += static_cast<std::uint64_t>(std::popcount(pending.passed[lane]));
+        writeSamples(target, batch.laneX(lane), batch.laneY(lane), pending.passed[lane], pending.depths[lane],
+                     pending.output.colorOf(lane), state);
+    }
+    batch.quadCount = 0;
+    batch.liveMask = 0;
+}
+
+void TiledBackend::drawTile(int tile, std::span<const ScreenTriangle> chunk, const TileGrid& grid,
+                            const DrawState& state, Framebuffer& target, RasterStatistics& stats) const {
+    const auto pattern = samplePattern(target.samplesPerPixel());
+    const int samples = static_cast<int>(pattern.size());
+    const SampleBounds bounds(pattern);
+    const PixelRect tileRect = grid.rect(tile);
+    const PixelRect drawable = intersect(tileRect, {0, 0, grid.width - 1, grid.height - 1});
+    const int tiles = grid.count();
+    const VaryingMask varyings = state.shader->varyingsRead();
+    PendingBatch pending;
+
+    for (int slice = 0; slice < kBinningSlices; ++slice) {
+        for (std::uint32_t index : bins_[static_cast<std::size_t>(slice) * tiles + tile]) {
+            const TriangleSetup& setup = setups_[index];
+            const ScreenTriangle& triangle = chunk[index];
+            const PixelRect box = intersect({setup.minX, setup.minY, setup.maxX, setup.maxY}, drawable);
+            if (box.empty()) continue;
+            beginFragmentBatch(pending.batch, triangle, state.textureLod, varyings);
+            // 8×8 blocks on the tile's grid (so on the quad grid), clipped to the triangle's box.
+            for (int by = tileRect.y0; by <= tileRect.y1; by += kBlockSize) {
+                if (by + kBlockSize - 1 < box.y0 || by > box.y1) continue;
+                for (int bx = tileRect.x0; bx <= tileRect.x1; bx += kBlockSize) {
+                    if (bx + kBlockSize - 1 < box.x0 || bx > box.x1) continue;
+                    const PixelRect block = intersect({bx, by, bx + kBlockSize - 1, by + kBlockSize - 1}, box);
+                    const BlockCoverage blockCoverage = classifyBlock(setup, block, bounds);
+                    if (blockCoverage == BlockCoverage::None) continue;
+                    // Quads: top-left pixel (qx, qy); lane 0 is its lower-left pixel (qx, qy + 1).
+                    for (int qy = by; qy < by + kBlockSize; qy += 2) {
+                        for (int qx = bx; qx < bx + kBlockSize; qx += 2) {
+                            const int firstLane = pending.batch.quadCount * kQuadLanes;
+                            std::uint32_t liveLanes = 0;
+                            for (int corner = 0; corner < kQuadLanes; ++corner) {
+                                const int x = qx + (corner & 1), y = qy + 1 - (corner >> 1);
+                                if (x < block.x0 || x > block.x1 || y < block.y0 || y > block.y1) continue;
+                                float* depths = pending.depths[firstLane + corner];
+                                std::uint32_t coverage = 0;
+                                for (int s = 0; s < samples; ++s) {
+                                    FixedPoint2 p = samplePosition(x, y, pattern[static_cast<std::size_t>(s)].x,
+                                                                   pattern[static_cast<std::size_t>(s)].y);
+                                    if (blockCoverage == BlockCoverage::Partial && !coversPoint(setup, p)) continue;
+                                    coverage |= 1u << s;
+                                    depths[s] = static_cast<float>(interpolateDepth(setup, barycentricAt(setup, p)));
+                                }
+                                if (coverage == 0) continue;
+                                stats.samplesCovered += static_cast<std::uint64_t>(std::popcount(coverage));
+                                std::uint32_t passed = depthTestSamples(target, x, y, coverage, depths, state);
+                                pending.passed[firstLane + corner] = passed;
+                                if (passed != 0) liveLanes |= 1u << corner;
+                            }
+                            if (liveLanes == 0) continue;
+                            appendFragmentQuad(pending.batch, setup, qx, qy + 1, liveLanes);
+                            if (pending.batch.quadCount == kMaxBatchQuads) flushBatch(pending, state, target, stats);
+                        }
+                    }
+                }
+            }
+            flushBatch(pending, state, target, stats);
+        }
+    }
+}
+
+RasterStatistics TiledBackend::drawTriangles(std::span<const ScreenTriangle> triangles, const DrawState& state,
+                                             Framebuffer& target) {
+    RasterStatistics total;
+    const TileGrid grid(target.width(), target.height());
+    tileStatistics_.assign(static_cast<std::size_t>(grid.count()), RasterStatistics{});
+    for (std::size_t first = 0; first < triangles.size(); first += kTrianglesPerChunk) {
+        std::span<const ScreenTriangle> chunk = triangles.subspan(first, std::min(kTrianglesPerChunk, triangles.size() - first));
+        setUpChunk(chunk);
+        binChunk(chunk.size(), grid);
+        // Counted once per triangle, not per tile, as the reference back end counts.
+        for (const TriangleSetup& s : setups_) total.trianglesRasterized += s.doubleArea != 0 ? 1 : 0;
+        tbb::parallel_for(0, grid.count(), [&](int tile) {
+            drawTile(tile, chunk, grid, state, target, tileStatistics_[static_cast<std::size_t>(tile)]);
+        });
+    }
+    for (const RasterStatistics& s : tileStatistics_) total += s;
+    return total;
+}
+
+}  // namespace
+
+std::unique_ptr<RasterBackend> makeTiledBackend() { return std::make_unique<TiledBackend>(); }
 
 }  // namespace rasterpipe

@@ -75,6 +75,7 @@ public:
                                         Framebuffer& target) = 0;
 };
 
-std::unique_ptr<RasterBackend> makeReferenceBackend();
+std::unique_ptr<RasterBackend> makeReferenceBackend();  // reference_backend.cpp
+std::unique_ptr<RasterBackend> makeTiledBackend();      // tiled_backend.cpp
 
 }  // namespace rasterpipe
