@@ -48,6 +48,10 @@ endif()
 add_library(rasterpipe_warnings INTERFACE)
 target_compile_options(rasterpipe_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${RASTERPIPE_WARNINGS_AS_ERRORS}>:-Werror>)
+# No fused multiply-add contraction: a * b + c must round twice everywhere, so that the tiled
+# back end's vectorized loops (and any code built for a target with FMA) compute the same
+# doubles as the reference back end. GCC contracts by default in C++, even with -std=c++20.
+add_compile_options(-ffp-contract=off)
 
 # Header-only math: vectors, matrices, the basic TMs.
 add_library(rasterpipe_math INTERFACE)

@@ -6,7 +6,8 @@ add_executable(rasterpipe
   command_compare.cpp
   command_trace.cpp
   command_stages.cpp
-  command_bench.cpp)
+  command_bench.cpp
+  frame_statistics.cpp)
 target_link_libraries(rasterpipe PRIVATE
   rasterpipe_scene rasterpipe_pipeline rasterpipe_image rasterpipe_io
   rasterpipe_orientation rasterpipe_parallel rasterpipe_compare rasterpipe_gltf rasterpipe_debug

@@ -12,10 +12,12 @@
 #include <rasterpipe/parallel/thread_limit.hpp>
 #include <rasterpipe/pipeline/render.hpp>
 #include <rasterpipe/raster/fixed_point.hpp>
+#include <rasterpipe/raster/stage_clock.hpp>
 #include <rasterpipe/raster/sample_pattern.hpp>
 #include <rasterpipe/scene/scene_file.hpp>
 
 #include "arguments.hpp"
+#include "frame_statistics.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
@@ -50,6 +52,8 @@ options:
   --threads N              use at most N threads (default: every core)
   --scene N                glTF: render scene N instead of the default scene
   --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
+  --stats                  print the time of each stage and what each stage did with the
+                           triangles and fragments (three lines after the summary)
   -q, --quiet              print nothing on success
 
 exit codes: 0 written, 2 bad input (nothing written), 3 internal error
@@ -66,6 +70,7 @@ struct RenderCommandOptions {
     int threads = 0;  // every core
     GltfLoadOptions gltf;
     bool quiet = false;
+    bool stats = false;
 };
 
 RenderCommandOptions parseRenderArguments(const Arguments& args) {
@@ -102,6 +107,8 @@ RenderCommandOptions parseRenderArguments(const Arguments& args) {
             else o.gltf.sceneIndex = ArgumentCursor::parsePositiveInt(word, text);
         } else if (word == "--camera") {
             o.gltf.camera = cursor.valueFor(word);
+        } else if (word == "--stats") {
+            o.stats = true;
         } else if (word == "-q" || word == "--quiet") {
             o.quiet = true;
         } else if (!word.empty() && word[0] == '-') {
@@ -150,17 +157,28 @@ int runRender(const Arguments& args) {
     renderOptions.backendKind = o.backend;
     renderOptions.precision = o.precision;
     renderOptions.textureLod = o.textureLod;
+    renderOptions.measureTimes = o.stats;
     RenderResult result = renderScene(scene, renderOptions);
     bool withAlpha = scene.background.w < 1.0f;
-    writeSrgb8Image(outputPath, encodeToSrgb8(result.framebuffer.resolve(), withAlpha));
+    OutputTimes outputTimes;
+    auto stageStart = StageClock::now();
+    LinearImage resolved = result.framebuffer.resolve();
+    outputTimes.resolveMs = millisecondsSince(stageStart);
+    stageStart = StageClock::now();
+    Srgb8Image encoded = encodeToSrgb8(resolved, withAlpha);
+    outputTimes.encodeMs = millisecondsSince(stageStart);
+    stageStart = StageClock::now();
+    writeSrgb8Image(outputPath, encoded);
+    outputTimes.writeMs = millisecondsSince(stageStart);
     auto elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (!o.quiet) {
         std::cout << "rasterpipe render: wrote " << o.outputPath << " (" << scene.width << "x" << scene.height << ", "
                   << scene.samples << (scene.samples == 1 ? " sample" : " samples") << ", "
                   << result.counts.trianglesSubmitted << " triangles, " << result.counts.trianglesClipped
-                  << " clipped, " << result.counts.trianglesCulled << " culled, " << static_cast<long>(elapsed)
+                  << " clipped, " << result.counts.piecesBackFacing << " back-facing, " << static_cast<long>(elapsed)
                   << " ms)\n";
     }
+    if (o.stats) printFrameStatistics(std::cout, result, outputTimes);
     return kExitSuccess;
 }
 

@@ -3,8 +3,14 @@
 #include <algorithm>
 
 #include <rasterpipe/image/srgb.hpp>
+#include <rasterpipe/parallel/parallel_for.hpp>
 
 namespace rasterpipe {
+
+namespace {
+// Image rows per task of the parallel resolve and encode.
+constexpr std::size_t kRowsPerTask = 16;
+}  // namespace
 
 Framebuffer::Framebuffer(int width, int height, int samplesPerPixel)
     : width_(width),
@@ -20,7 +26,8 @@ void Framebuffer::clear(Vec4f linearColor, float depth) {
 
 LinearImage Framebuffer::resolve() const {
     LinearImage image{width_, height_, std::vector<Vec4f>(static_cast<std::size_t>(width_) * height_)};
-    for (int y = 0; y < height_; ++y) {
+    parallelForRange(static_cast<std::size_t>(height_), kRowsPerTask, [&](std::size_t firstRow, std::size_t endRow) {
+    for (int y = static_cast<int>(firstRow); y < static_cast<int>(endRow); ++y) {
         for (int x = 0; x < width_; ++x) {
             // Accumulate in double: 16 samples of float would round differently by sample order.
             double r = 0, g = 0, b = 0, a = 0;
@@ -37,18 +44,25 @@ LinearImage Framebuffer::resolve() const {
                       static_cast<float>(a * inv)};
         }
     }
+    });
     return image;
 }
 
 Srgb8Image encodeToSrgb8(const LinearImage& image, bool withAlpha) {
     Srgb8Image out{image.width, image.height, withAlpha ? 4 : 3, {}};
-    out.bytes.reserve(static_cast<std::size_t>(image.width) * image.height * out.channels);
-    for (const Vec4f& p : image.pixels) {
-        out.bytes.push_back(quantizeUnorm8(encodeSrgb(p.x)));
-        out.bytes.push_back(quantizeUnorm8(encodeSrgb(p.y)));
-        out.bytes.push_back(quantizeUnorm8(encodeSrgb(p.z)));
-        if (withAlpha) out.bytes.push_back(quantizeUnorm8(p.w));
-    }
+    const std::size_t channels = static_cast<std::size_t>(out.channels);
+    out.bytes.resize(image.pixels.size() * channels);
+    const std::size_t pixelsPerTask = kRowsPerTask * static_cast<std::size_t>(std::max(image.width, 1));
+    parallelForRange(image.pixels.size(), pixelsPerTask, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const Vec4f& p = image.pixels[i];
+            std::uint8_t* bytes = &out.bytes[i * channels];
+            bytes[0] = quantizeUnorm8(encodeSrgb(p.x));
+            bytes[1] = quantizeUnorm8(encodeSrgb(p.y));
+            bytes[2] = quantizeUnorm8(encodeSrgb(p.z));
+            if (withAlpha) bytes[3] = quantizeUnorm8(p.w);
+        }
+    });
     return out;
 }
 

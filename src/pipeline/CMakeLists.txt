@@ -12,7 +12,6 @@ add_library(rasterpipe_pipeline STATIC
   render.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/sample_pattern.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/triangle_setup.cpp
-  ${PROJECT_SOURCE_DIR}/src/raster/output_merger.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/fragment_batch.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/fragment_quad.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/line_point_rasterizer.cpp

@@ -1,14 +1,19 @@
 #include <rasterpipe/pipeline/eye_to_clip.hpp>
 
+#include <rasterpipe/parallel/parallel_for.hpp>
+
 namespace rasterpipe {
 
 ClipSpaceMesh projectEyeToClip(const EyeSpaceMesh& mesh, const Mat4d& eyeToClip) {
     ClipSpaceMesh out;
     out.mirrored = mesh.mirrored;
-    out.vertices.reserve(mesh.vertices.size());
-    for (const EyeSpaceVertex& e : mesh.vertices) {
-        out.vertices.push_back({eyeToClip * Vec4d(e.position, 1.0), e.varyings});
-    }
+    out.vertices.resize(mesh.vertices.size());
+    parallelForRange(mesh.vertices.size(), kVerticesPerTask, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const EyeSpaceVertex& e = mesh.vertices[i];
+            out.vertices[i] = {eyeToClip * Vec4d(e.position, 1.0), e.varyings};
+        }
+    });
     return out;
 }
 

@@ -12,6 +12,8 @@
 #include <rasterpipe/pipeline/pipeline_observer.hpp>
 #include <rasterpipe/pipeline/primitive_assembly.hpp>
 #include <rasterpipe/pipeline/world_to_eye.hpp>
+#include <rasterpipe/raster/stage_clock.hpp>
+#include <rasterpipe/parallel/parallel_for.hpp>
 
 #include "shaders-cpu/lambert_shader.hpp"
 #include "shaders-cpu/unlit_shader.hpp"
@@ -51,44 +53,83 @@ ClipSpaceMesh vertexStages(const MeshInstance& instance, const Mat4d& worldToEye
     return clip;
 }
 
-// Stages 4–6 and culling for the triangles of one instance.
-void triangleStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Viewport& viewport,
-                    bool doubleSided, std::vector<ScreenTriangle>& out, PipelineCounts& counts,
-                    PipelineObserver* observer) {
+// Stages 4–6 and culling for triangle i of a mesh: its screen pieces go to `out`.
+void triangleStagesOf(std::size_t i, const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Viewport& viewport,
+                      bool doubleSided, std::vector<ScreenTriangle>& out, PipelineCounts& counts,
+                      PipelineObserver* observer) {
+    ++counts.trianglesSubmitted;
+    ClipSpaceTriangle triangle = assembleClipSpaceTriangle(clip, mesh.indices, i);
+    ClippedPolygon clipped = clipToFrustum(triangle);
+    if (observer) observer->onTriangleClipped(static_cast<std::uint32_t>(i), triangle, clipped);
+    if (clipped.triviallyRejected) ++counts.trianglesTriviallyRejected;
+    if (clipped.triviallyAccepted) ++counts.trianglesTriviallyAccepted;
+    if (clipped.planesCut) ++counts.trianglesClipped;
+    if (clipped.count == 0) {
+        if (!clipped.triviallyRejected) ++counts.trianglesClippedAway;
+        return;
+    }
+    NdcPolygon ndc = divideByW(clipped);
+    ScreenPolygon screen = mapNdcToScreen(ndc, viewport);
+    if (observer) observer->onTriangleProjected(static_cast<std::uint32_t>(i), ndc, screen);
     std::array<ScreenTriangle, kMaxPolygonTriangles> pieces;
-    std::size_t triangleCount = mesh.indices.size() / 3;
-    for (std::size_t i = 0; i < triangleCount; ++i) {
-        ++counts.trianglesSubmitted;
-        ClipSpaceTriangle triangle = assembleClipSpaceTriangle(clip, mesh.indices, i);
-        ClippedPolygon clipped = clipToFrustum(triangle);
-        if (observer) observer->onTriangleClipped(static_cast<std::uint32_t>(i), triangle, clipped);
-        if (clipped.triviallyRejected) ++counts.trianglesTriviallyRejected;
-        if (clipped.triviallyAccepted) ++counts.trianglesTriviallyAccepted;
-        if (clipped.planesCut) ++counts.trianglesClipped;
-        if (clipped.count == 0) {
-            if (!clipped.triviallyRejected) ++counts.trianglesClippedAway;
+    int n = triangulatePolygon(screen, pieces);
+    counts.fanPieces += static_cast<std::uint64_t>(n);
+    Vec3f faceNormal = eyeSpaceFaceNormal(triangle, clip.mirrored);
+    for (int k = 0; k < n; ++k) {
+        ScreenTriangle& t = pieces[static_cast<std::size_t>(k)];
+        t.mirrored = clip.mirrored;
+        t.faceNormal = faceNormal;
+        t.primitiveIndex = static_cast<std::uint32_t>(i);
+        Facing facing = classifyFacing(t);
+        t.frontFacing = facing == Facing::Front;
+        bool culled = cullBackFace(facing, doubleSided);
+        if (observer) observer->onScreenTriangle(k, t, facing, culled);
+        if (culled) {
+            ++(facing == Facing::Degenerate ? counts.piecesDegenerate : counts.piecesBackFacing);
             continue;
         }
-        NdcPolygon ndc = divideByW(clipped);
-        ScreenPolygon screen = mapNdcToScreen(ndc, viewport);
-        if (observer) observer->onTriangleProjected(static_cast<std::uint32_t>(i), ndc, screen);
-        int n = triangulatePolygon(screen, pieces);
-        Vec3f faceNormal = eyeSpaceFaceNormal(triangle, clip.mirrored);
-        for (int k = 0; k < n; ++k) {
-            ScreenTriangle& t = pieces[k];
-            t.mirrored = clip.mirrored;
-            t.faceNormal = faceNormal;
-            t.primitiveIndex = static_cast<std::uint32_t>(i);
-            Facing facing = classifyFacing(t);
-            t.frontFacing = facing == Facing::Front;
-            bool culled = cullBackFace(facing, doubleSided);
-            if (observer) observer->onScreenTriangle(k, t, facing, culled);
-            if (culled) {
-                ++counts.trianglesCulled;
-                continue;
-            }
-            out.push_back(t);
+        out.push_back(t);
+    }
+}
+
+// Triangles per task of the parallel front end.
+constexpr std::size_t kTrianglesPerTask = 2048;
+
+// One task's output, kept from instance to instance so that its vector keeps its capacity.
+struct TriangleStagesPiece {
+    std::vector<ScreenTriangle> triangles;
+    PipelineCounts counts;
+};
+
+// Stages 4–6 and culling for the triangles of one instance: one after the other for an
+// observer, which must see them in order; otherwise in parallel pieces, gathered in order.
+void triangleStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Viewport& viewport,
+                    bool doubleSided, std::vector<ScreenTriangle>& out, PipelineCounts& counts,
+                    PipelineObserver* observer, std::vector<TriangleStagesPiece>& pieces) {
+    const std::size_t triangleCount = mesh.indices.size() / 3;
+    if (observer || triangleCount <= kTrianglesPerTask) {
+        for (std::size_t i = 0; i < triangleCount; ++i)
+            triangleStagesOf(i, mesh, clip, viewport, doubleSided, out, counts, observer);
+        return;
+    }
+    const std::size_t pieceCount = (triangleCount + kTrianglesPerTask - 1) / kTrianglesPerTask;
+    if (pieces.size() < pieceCount) pieces.resize(pieceCount);
+    parallelForRange(pieceCount, 1, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t p = begin; p < end; ++p) {
+            TriangleStagesPiece& piece = pieces[p];
+            piece.triangles.clear();
+            piece.counts = {};
+            const std::size_t last = std::min(triangleCount, (p + 1) * kTrianglesPerTask);
+            for (std::size_t i = p * kTrianglesPerTask; i < last; ++i)
+                triangleStagesOf(i, mesh, clip, viewport, doubleSided, piece.triangles, piece.counts, nullptr);
         }
+    });
+    std::size_t total = out.size();
+    for (std::size_t p = 0; p < pieceCount; ++p) total += pieces[p].triangles.size();
+    out.reserve(total);
+    for (std::size_t p = 0; p < pieceCount; ++p) {
+        out.insert(out.end(), pieces[p].triangles.begin(), pieces[p].triangles.end());
+        counts.addFrontEnd(pieces[p].counts);
     }
 }
 
@@ -136,6 +177,19 @@ double eyeDepthOfCentre(const MeshInstance& instance, const Mat4d& worldToEye) {
 
 }  // namespace
 
+PipelineCounts& PipelineCounts::addFrontEnd(const PipelineCounts& o) {
+    trianglesSubmitted += o.trianglesSubmitted;
+    trianglesTriviallyAccepted += o.trianglesTriviallyAccepted;
+    trianglesTriviallyRejected += o.trianglesTriviallyRejected;
+    trianglesClipped += o.trianglesClipped;
+    trianglesClippedAway += o.trianglesClippedAway;
+    fanPieces += o.fanPieces;
+    piecesBackFacing += o.piecesBackFacing;
+    piecesDegenerate += o.piecesDegenerate;
+    screenTrianglesDrawn += o.screenTrianglesDrawn;
+    return *this;
+}
+
 std::vector<Light> defaultLights(const Camera& camera) {
     Light key;
     key.kind = Light::Kind::Directional;
@@ -155,7 +209,7 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
         ownBackend = makeRasterBackend(options.backendKind);
         backend = ownBackend.get();
     }
-    RenderResult result{Framebuffer(scene.width, scene.height, scene.samples), {}};
+    RenderResult result{Framebuffer(scene.width, scene.height, scene.samples), {}, {}};
     result.framebuffer.clear(scene.background);
 
     const Viewport viewport{scene.width, scene.height};
@@ -181,6 +235,7 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
     PipelineObserver* observer = options.observer;
     if (observer) observer->onFrameBegin(scene, worldToEye, eyeToClip, viewport);
     std::vector<ScreenTriangle> triangles;
+    std::vector<TriangleStagesPiece> pieces;
     std::vector<ScreenLine> lines;
     std::vector<ScreenVertex> points;
     for (const MeshInstance* instance : order) {
@@ -190,17 +245,22 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
         DrawState state;
         state.shader = material.unlit ? static_cast<const FragmentShader*>(&unlit) : &lambert;
         state.textureLod = options.textureLod;
+        state.measureTimes = options.measureTimes;
         if (material.alphaMode == AlphaMode::Blend) {
             state.blend = BlendMode::AlphaOver;
             state.depthWrite = false;
         }
         if (observer) observer->onInstanceBegin(static_cast<std::size_t>(instance - scene.instances.data()), *instance);
+        auto stageStart = StageClock::now();
         ClipSpaceMesh clip = vertexStages(*instance, worldToEye, eyeToClip, options.precision, observer);
+        if (options.measureTimes) result.times.vertexMs += millisecondsSince(stageStart);
         const ObjectSpaceMesh& mesh = *instance->mesh;
         switch (mesh.topology) {
             case Topology::Triangles:
                 triangles.clear();
-                triangleStages(mesh, clip, viewport, material.doubleSided, triangles, result.counts, observer);
+                stageStart = StageClock::now();
+                triangleStages(mesh, clip, viewport, material.doubleSided, triangles, result.counts, observer, pieces);
+                if (options.measureTimes) result.times.clipMs += millisecondsSince(stageStart);
                 result.counts.screenTrianglesDrawn += triangles.size();
                 result.counts.raster += backend->drawTriangles(triangles, state, result.framebuffer);
                 break;

@@ -1,5 +1,7 @@
 #include <rasterpipe/pipeline/world_to_eye.hpp>
 
+#include <rasterpipe/parallel/parallel_for.hpp>
+
 namespace rasterpipe {
 
 namespace {
@@ -21,11 +23,14 @@ EyeSpaceMesh transformWorldToEye(const WorldSpaceMesh& mesh, const Mat4d& worldT
     EyeSpaceMesh out;
     out.mirrored = mesh.mirrored;
     Mat3d normals = normalMatrix(worldToEye);
-    out.vertices.reserve(mesh.vertices.size());
-    for (const WorldSpaceVertex& w : mesh.vertices) {
-        out.vertices.push_back(makeEyeVertex(transformPoint(worldToEye, w.position), normals * w.normal, w.color,
-                                             w.texcoord, w.texcoord1));
-    }
+    out.vertices.resize(mesh.vertices.size());
+    parallelForRange(mesh.vertices.size(), kVerticesPerTask, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const WorldSpaceVertex& w = mesh.vertices[i];
+            out.vertices[i] = makeEyeVertex(transformPoint(worldToEye, w.position), normals * w.normal, w.color,
+                                            w.texcoord, w.texcoord1);
+        }
+    });
     return out;
 }
 

@@ -37,7 +37,10 @@ void mergeWholePixel(Framebuffer& target, int x, int y, double depth, const Vary
     std::uint32_t coverage = (1u << target.samplesPerPixel()) - 1u;
     stats.samplesCovered += static_cast<std::uint64_t>(target.samplesPerPixel());
     std::uint32_t passed = depthTestSamples(target, x, y, coverage, sampleDepths, state);
-    if (passed == 0) return;
+    if (passed == 0) {
+        ++stats.fragmentsDepthRejected;
+        return;
+    }
     FragmentBatch batch;
     setSingleFragment(batch, x, y, varyings, varyings.normal(), state.textureLod);
     FragmentBatchOutput shaded;

@@ -1,6 +1,7 @@
 // The reference back end: one triangle at a time, every pixel of its bounding box, every
 // sample of each pixel tested with exact integer edge functions. Slow on purpose: it is
 // the definition the other back ends are checked against, and easy to step through.
+#include <rasterpipe/raster/stage_clock.hpp>
 #include <rasterpipe/raster/raster_backend.hpp>
 
 #include <algorithm>
@@ -23,7 +24,9 @@ public:
     RasterStatistics drawTriangles(std::span<const ScreenTriangle> triangles, const DrawState& state,
                                    Framebuffer& target) override {
         RasterStatistics stats;
+        auto start = StageClock::now();
         for (const ScreenTriangle& t : triangles) drawTriangle(t, state, target, stats);
+        if (state.measureTimes) stats.times.rasterMs += millisecondsSince(start);
         return stats;
     }
 
@@ -42,7 +45,9 @@ private:
 
 void ReferenceBackend::drawTriangle(const ScreenTriangle& triangle, const DrawState& state, Framebuffer& target,
                                     RasterStatistics& stats) {
+    auto setupStart = StageClock::now();
     TriangleSetup setup = setupTriangle(triangle);
+    if (state.measureTimes) stats.times.setupMs += millisecondsSince(setupStart);
     if (setup.doubleArea == 0) return;
     ++stats.trianglesRasterized;
     const auto pattern = samplePattern(target.samplesPerPixel());
@@ -62,10 +67,15 @@ void ReferenceBackend::drawTriangle(const ScreenTriangle& triangle, const DrawSt
             if (coverage == 0) continue;
             stats.samplesCovered += static_cast<std::uint64_t>(std::popcount(coverage));
             std::uint32_t passed = depthTestSamples(target, x, y, coverage, sampleDepths, state);
-            if (passed == 0) continue;
+            if (passed == 0) {
+                ++stats.fragmentsDepthRejected;
+                continue;
+            }
 
             // Shade once per pixel at its centre (fragment_quad.hpp).
+            auto shadeStart = StageClock::now();
             FragmentOutput out = shadeFragment(*state.shader, setup, triangle, x, y, state.textureLod, target.height());
+            if (state.measureTimes) stats.times.shadeMs += millisecondsSince(shadeStart);
             ++stats.fragmentsShaded;
             if (out.discard) {
                 ++stats.fragmentsDiscarded;

@@ -20,6 +20,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <rasterpipe/raster/stage_clock.hpp>
 #include <rasterpipe/raster/backend_factory.hpp>
 #include <rasterpipe/raster/fragment_quad.hpp>
 #include <rasterpipe/raster/line_point_rasterizer.hpp>
@@ -115,6 +116,79 @@ struct PendingBatch {
     float depths[kMaxBatchLanes][kMaxSamplesPerPixel] = {};      // their depths
 };
 
+// A triangle's edge functions and depth, ready for evaluating a quad's samples. Edge values
+// are exact integers (fixed_point.hpp: below 2^47) and held as doubles, exactly: so the
+// coverage test is coversPoint's and the depth is barycentricAt + interpolateDepth's, to the
+// bit, while each sample costs a few additions.
+struct QuadEdges {
+    double centre[3][2] = {};   // edge value change per pixel step in x and y
+    double sampleOffset[3][kMaxSamplesPerPixel] = {};  // from the pixel centre to sample s
+    double bias[3] = {};
+    double inverseArea = 0;
+    double depth[3] = {};
+    int samples = 1;
+    const TriangleSetup* setup = nullptr;
+
+    QuadEdges(const TriangleSetup& s, std::span<const SampleOffset> pattern) : setup(&s) {
+        constexpr std::int64_t kUnitsPerOffset = kSubpixelScale / kSamplePatternUnitsPerPixel;
+        samples = static_cast<int>(pattern.size());
+        for (int i = 0; i < 3; ++i) {
+            const EdgeFunction& e = s.edges[static_cast<std::size_t>(i)];
+            centre[i][0] = static_cast<double>(e.stepX * kSubpixelScale);
+            centre[i][1] = static_cast<double>(e.stepY * kSubpixelScale);
+            bias[i] = static_cast<double>(e.bias);
+            for (int k = 0; k < samples; ++k) {
+                const SampleOffset& o = pattern[static_cast<std::size_t>(k)];
+                sampleOffset[i][k] = static_cast<double>(e.stepX * o.x * kUnitsPerOffset + e.stepY * o.y * kUnitsPerOffset);
+            }
+            depth[i] = s.vertices[static_cast<std::size_t>(i)].depth;
+        }
+        inverseArea = 1.0 / static_cast<double>(s.doubleArea);
+    }
+};
+
+// Coverage, depth and the depth test of the four pixels of the quad whose top-left pixel is
+// (qx, qy), limited to `rect`; the passed samples and their depths go to the batch's next
+// quad. Returns its live lanes (lane 0 = lower-left pixel, as fragment_batch.hpp orders them).
+std::uint32_t rasterizeQuad(const QuadEdges& edges, int qx, int qy, const PixelRect& rect, bool fullyCovered,
+                            const Framebuffer& target, const DrawState& state, PendingBatch& pending,
+                            RasterStatistics& stats) {
+    const FixedPoint2 topLeft = samplePosition(qx, qy, 0, 0);
+    double e[3];
+    for (int i = 0; i < 3; ++i) e[i] = static_cast<double>(edges.setup->edges[static_cast<std::size_t>(i)].evaluate(topLeft));
+    const int firstLane = pending.batch.quadCount * kQuadLanes;
+    std::uint32_t live = 0;
+    for (int corner = 0; corner < kQuadLanes; ++corner) {
+        const int dx = corner & 1, dy = 1 - (corner >> 1);
+        const int x = qx + dx, y = qy + dy;
+        if (x < rect.x0 || x > rect.x1 || y < rect.y0 || y > rect.y1) continue;
+        double pixel[3];
+        for (int i = 0; i < 3; ++i) pixel[i] = e[i] + dx * edges.centre[i][0] + dy * edges.centre[i][1];
+        float* depths = pending.depths[firstLane + corner];
+        std::uint32_t coverage = 0;
+        for (int s = 0; s < edges.samples; ++s) {
+            const double v0 = pixel[0] + edges.sampleOffset[0][s];
+            const double v1 = pixel[1] + edges.sampleOffset[1][s];
+            if (!fullyCovered) {
+                const double v2 = pixel[2] + edges.sampleOffset[2][s];
+                if (v0 + edges.bias[0] < 0 || v1 + edges.bias[1] < 0 || v2 + edges.bias[2] < 0) continue;
+            }
+            coverage |= 1u << s;
+            const double l0 = v0 * edges.inverseArea, l1 = v1 * edges.inverseArea;
+            const double l2 = 1.0 - l0 - l1;
+            const double z = l0 * edges.depth[0] + l1 * edges.depth[1] + l2 * edges.depth[2];
+            depths[s] = static_cast<float>(std::clamp(z, 0.0, 1.0));
+        }
+        if (coverage == 0) continue;
+        stats.samplesCovered += static_cast<std::uint64_t>(countSamples(coverage));
+        const std::uint32_t passed = depthTestSamples(target, x, y, coverage, depths, state);
+        pending.passed[firstLane + corner] = passed;
+        if (passed != 0) live |= 1u << corner;
+        else ++stats.fragmentsDepthRejected;
+    }
+    return live;
+}
+
 class TiledBackend final : public RasterBackend {
 public:
     const char* name() const override { return "tiled"; }
@@ -176,7 +250,13 @@ void flushBatch(PendingBatch& pending, const DrawState& state, Framebuffer& targ
     FragmentBatch& batch = pending.batch;
     if (batch.quadCount == 0) return;
     pending.output.discardMask = 0;
-    state.shader->shade(batch, pending.output);
+    if (state.measureTimes) {
+        auto start = StageClock::now();
+        state.shader->shade(batch, pending.output);
+        stats.times.shadeMs += millisecondsSince(start);
+    } else {
+        state.shader->shade(batch, pending.output);
+    }
     for (std::uint32_t live = batch.liveMask; live != 0; live &= live - 1) {
         int lane = std::countr_zero(live);
         ++stats.fragmentsShaded;
@@ -184,7 +264,7 @@ void flushBatch(PendingBatch& pending, const DrawState& state, Framebuffer& targ
             ++stats.fragmentsDiscarded;
             continue;
         }
-        stats.samplesPassedDepth += static_cast<std::uint64_t>(std::popcount(pending.passed[lane]));
+        stats.samplesPassedDepth += static_cast<std::uint64_t>(countSamples(pending.passed[lane]));
         writeSamples(target, batch.laneX(lane), batch.laneY(lane), pending.passed[lane], pending.depths[lane],
                      pending.output.colorOf(lane), state);
     }
@@ -195,7 +275,6 @@ void flushBatch(PendingBatch& pending, const DrawState& state, Framebuffer& targ
 void TiledBackend::drawTile(int tile, std::span<const ScreenTriangle> chunk, const TileGrid& grid,
                             const DrawState& state, Framebuffer& target, RasterStatistics& stats) const {
     const auto pattern = samplePattern(target.samplesPerPixel());
-    const int samples = static_cast<int>(pattern.size());
     const SampleBounds bounds(pattern);
     const PixelRect tileRect = grid.rect(tile);
     const PixelRect drawable = intersect(tileRect, {0, 0, grid.width - 1, grid.height - 1});
@@ -209,6 +288,7 @@ void TiledBackend::drawTile(int tile, std::span<const ScreenTriangle> chunk, con
             const ScreenTriangle& triangle = chunk[index];
             const PixelRect box = intersect({setup.minX, setup.minY, setup.maxX, setup.maxY}, drawable);
             if (box.empty()) continue;
+            const QuadEdges edges(setup, pattern);
             beginFragmentBatch(pending.batch, triangle, state.textureLod, varyings);
             // 8×8 blocks on the tile's grid (so on the quad grid), clipped to the triangle's box.
             for (int by = tileRect.y0; by <= tileRect.y1; by += kBlockSize) {
@@ -220,29 +300,13 @@ void TiledBackend::drawTile(int tile, std::span<const ScreenTriangle> chunk, con
                     if (blockCoverage == BlockCoverage::None) continue;
                     // Quads: top-left pixel (qx, qy); lane 0 is its lower-left pixel (qx, qy + 1).
                     for (int qy = by; qy < by + kBlockSize; qy += 2) {
+                        if (qy + 1 < block.y0 || qy > block.y1) continue;
                         for (int qx = bx; qx < bx + kBlockSize; qx += 2) {
-                            const int firstLane = pending.batch.quadCount * kQuadLanes;
-                            std::uint32_t liveLanes = 0;
-                            for (int corner = 0; corner < kQuadLanes; ++corner) {
-                                const int x = qx + (corner & 1), y = qy + 1 - (corner >> 1);
-                                if (x < block.x0 || x > block.x1 || y < block.y0 || y > block.y1) continue;
-                                float* depths = pending.depths[firstLane + corner];
-                                std::uint32_t coverage = 0;
-                                for (int s = 0; s < samples; ++s) {
-                                    FixedPoint2 p = samplePosition(x, y, pattern[static_cast<std::size_t>(s)].x,
-                                                                   pattern[static_cast<std::size_t>(s)].y);
-                                    if (blockCoverage == BlockCoverage::Partial && !coversPoint(setup, p)) continue;
-                                    coverage |= 1u << s;
-                                    depths[s] = static_cast<float>(interpolateDepth(setup, barycentricAt(setup, p)));
-                                }
-                                if (coverage == 0) continue;
-                                stats.samplesCovered += static_cast<std::uint64_t>(std::popcount(coverage));
-                                std::uint32_t passed = depthTestSamples(target, x, y, coverage, depths, state);
-                                pending.passed[firstLane + corner] = passed;
-                                if (passed != 0) liveLanes |= 1u << corner;
-                            }
-                            if (liveLanes == 0) continue;
-                            appendFragmentQuad(pending.batch, setup, qx, qy + 1, liveLanes);
+                            if (qx + 1 < block.x0 || qx > block.x1) continue;
+                            std::uint32_t live = rasterizeQuad(edges, qx, qy, block, blockCoverage == BlockCoverage::Full,
+                                                               target, state, pending, stats);
+                            if (live == 0) continue;
+                            appendFragmentQuad(pending.batch, setup, qx, qy + 1, live);
                             if (pending.batch.quadCount == kMaxBatchQuads) flushBatch(pending, state, target, stats);
                         }
                     }
@@ -260,13 +324,21 @@ RasterStatistics TiledBackend::drawTriangles(std::span<const ScreenTriangle> tri
     tileStatistics_.assign(static_cast<std::size_t>(grid.count()), RasterStatistics{});
     for (std::size_t first = 0; first < triangles.size(); first += kTrianglesPerChunk) {
         std::span<const ScreenTriangle> chunk = triangles.subspan(first, std::min(kTrianglesPerChunk, triangles.size() - first));
+        auto start = StageClock::now();
         setUpChunk(chunk);
+        auto binStart = StageClock::now();
         binChunk(chunk.size(), grid);
+        auto rasterStart = StageClock::now();
         // Counted once per triangle, not per tile, as the reference back end counts.
         for (const TriangleSetup& s : setups_) total.trianglesRasterized += s.doubleArea != 0 ? 1 : 0;
         tbb::parallel_for(0, grid.count(), [&](int tile) {
             drawTile(tile, chunk, grid, state, target, tileStatistics_[static_cast<std::size_t>(tile)]);
         });
+        if (state.measureTimes) {
+            total.times.setupMs += millisecondsBetween(start, binStart);
+            total.times.binMs += millisecondsBetween(binStart, rasterStart);
+            total.times.rasterMs += millisecondsSince(rasterStart);
+        }
     }
     for (const RasterStatistics& s : tileStatistics_) total += s;
     return total;

@@ -79,7 +79,7 @@ set_tests_properties(stages.bad_input.missing-directory PROPERTIES LABELS cli
 add_executable(gdb_subject gdb_subject.cpp
   ${PROJECT_SOURCE_DIR}/src/pipeline/clip_to_frustum.cpp
   ${PROJECT_SOURCE_DIR}/src/pipeline/eye_to_clip.cpp)
-target_link_libraries(gdb_subject PRIVATE rasterpipe_math rasterpipe_warnings)
+target_link_libraries(gdb_subject PRIVATE rasterpipe_math TBB::tbb rasterpipe_warnings)
 target_include_directories(gdb_subject PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_compile_options(gdb_subject PRIVATE -O0 -g)
 # Without gdb the test exits with 77, which ctest reports as skipped (SKIP_RETURN_CODE), after

@@ -226,7 +226,7 @@ TEST(DebugStageRecorder, RecordsEveryTriangleOnce) {
             for (const RecordedPiece& p : t.pieces) culled += p.culled;
     }
     EXPECT_EQ(triangles, result.counts.trianglesSubmitted);
-    EXPECT_EQ(culled, result.counts.trianglesCulled);
+    EXPECT_EQ(culled, result.counts.piecesCulled());
 }
 
 }  // namespace

@@ -44,6 +44,10 @@ public:
     const Vec4f& color(int x, int y, int sample) const { return color_[index(x, y, sample)]; }
     float& depth(int x, int y, int sample) { return depth_[index(x, y, sample)]; }
     float depth(int x, int y, int sample) const { return depth_[index(x, y, sample)]; }
+    // All samples of pixel (x, y), contiguous.
+    Vec4f* colorSamples(int x, int y) { return &color_[index(x, y, 0)]; }
+    float* depthSamples(int x, int y) { return &depth_[index(x, y, 0)]; }
+    const float* depthSamples(int x, int y) const { return &depth_[index(x, y, 0)]; }
 
     // The mean of each pixel's samples, in linear light (a box filter over the pixel).
     LinearImage resolve() const;

@@ -5,6 +5,8 @@
 // Does not implement: skinning or morph targets.
 #pragma once
 
+#include <cstddef>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,6 +16,10 @@
 namespace rasterpipe {
 
 enum class Topology { Triangles, Lines, Points };
+
+// Vertices per task when a vertex stage runs in parallel (parallel/parallel_for.hpp): large
+// enough that a task outweighs its scheduling, small enough to share a 100 k-vertex mesh.
+inline constexpr std::size_t kVerticesPerTask = 4096;
 
 struct ObjectSpaceVertex {
     Vec3d position;

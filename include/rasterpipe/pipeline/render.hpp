@@ -3,7 +3,9 @@
 // rasterization → fragment shading → framebuffer. Each arrow is one named stage function
 // (see docs/architecture.md); this file only strings them together.
 //
-// Implements: draw order (opaque and masked instances in scene order, then blended ones from
+// Implements: the front-end stages in parallel over pieces of a mesh when nothing observes
+// them (results gathered in submission order, so the frame is the same for any thread count),
+// one triangle after the other when an observer (the debugger) watches; draw order (opaque and masked instances in scene order, then blended ones from
 // back to front by the eye-space depth of their bounding-box centre, glTF 2.0 §3.9.4), the
 // default lights, triangles, lines and points.
 // Does not implement: order-independent transparency (intersecting blended meshes can sort
@@ -28,22 +30,40 @@ struct RenderOptions {
     RasterBackendKind backendKind = kDefaultRasterBackend;
     PipelineObserver* observer = nullptr;  // told what every stage produced (the debugger); none when null
     TextureLodRule textureLod = kDefaultTextureLodRule;  // texture level of detail (scene/texture.hpp)
+    bool measureTimes = false;  // time the stages (FrontEndTimes, RasterTimes); a little slower
 };
 
+// What happened to the triangles of a frame, stage by stage (`--stats`).
 struct PipelineCounts {
-    std::uint64_t trianglesSubmitted = 0;
-    std::uint64_t trianglesTriviallyAccepted = 0;
-    std::uint64_t trianglesTriviallyRejected = 0;
-    std::uint64_t trianglesClipped = 0;         // cut by at least one plane
-    std::uint64_t trianglesClippedAway = 0;     // nothing left after clipping
-    std::uint64_t trianglesCulled = 0;          // back-facing or degenerate after snapping
-    std::uint64_t screenTrianglesDrawn = 0;
+    std::uint64_t trianglesSubmitted = 0;          // triangles in
+    std::uint64_t trianglesTriviallyAccepted = 0;  // every vertex inside every plane
+    std::uint64_t trianglesTriviallyRejected = 0;  // every vertex outside one plane
+    std::uint64_t trianglesClipped = 0;            // cut by at least one plane
+    std::uint64_t trianglesClippedAway = 0;        // cut, and nothing left
+    std::uint64_t fanPieces = 0;                   // screen triangles made from the clipped polygons
+    std::uint64_t piecesBackFacing = 0;            // … culled as back-facing
+    std::uint64_t piecesDegenerate = 0;            // … dropped: zero area after snapping
+    std::uint64_t screenTrianglesDrawn = 0;        // … handed to the back end
     RasterStatistics raster;
+
+    // Fan pieces culled either way.
+    std::uint64_t piecesCulled() const { return piecesBackFacing + piecesDegenerate; }
+
+    // Sums the front-end counts (not `raster`, which back ends add themselves).
+    PipelineCounts& addFrontEnd(const PipelineCounts& o);
+};
+
+// Wall time of the front-end stages of a frame, in milliseconds (`--stats`); the back end's
+// are in counts.raster.times.
+struct FrontEndTimes {
+    double vertexMs = 0;  // object → world → eye → clip
+    double clipMs = 0;    // clipping, divide, viewport, fan, culling
 };
 
 struct RenderResult {
     Framebuffer framebuffer;
     PipelineCounts counts;
+    FrontEndTimes times;
 };
 
 RenderResult renderScene(const Scene& scene, const RenderOptions& options = {});

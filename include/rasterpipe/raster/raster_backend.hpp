@@ -33,6 +33,7 @@ struct DrawState {
     bool depthWrite = true;
     BlendMode blend = BlendMode::Replace;
     TextureLodRule textureLod = kDefaultTextureLodRule;  // how fragment inputs get their derivatives
+    bool measureTimes = false;  // fill RasterStatistics::times (costs a clock read per batch)
 };
 
 // A line segment in screen space (after clipping and the divide).
@@ -40,19 +41,41 @@ struct ScreenLine {
     std::array<ScreenVertex, 2> vertices;
 };
 
+// Where a back end's time went, in milliseconds, when DrawState::measureTimes asks. Setup,
+// binning and rasterization are wall time; shading is the time spent inside the shader summed
+// over threads (it is part of the rasterization's wall time).
+struct RasterTimes {
+    double setupMs = 0;
+    double binMs = 0;
+    double rasterMs = 0;
+    double shadeMs = 0;
+
+    RasterTimes& operator+=(const RasterTimes& o) {
+        setupMs += o.setupMs;
+        binMs += o.binMs;
+        rasterMs += o.rasterMs;
+        shadeMs += o.shadeMs;
+        return *this;
+    }
+};
+
 struct RasterStatistics {
     std::uint64_t trianglesRasterized = 0;
-    std::uint64_t fragmentsShaded = 0;     // pixels for which the shader ran
-    std::uint64_t fragmentsDiscarded = 0;  // … and discarded (alpha mask)
+    std::uint64_t fragmentsShaded = 0;         // pixels for which the shader ran
+    std::uint64_t fragmentsDiscarded = 0;      // … and discarded (alpha mask)
+    std::uint64_t fragmentsDepthRejected = 0;  // covered pixels whose every covered sample failed depth
     std::uint64_t samplesCovered = 0;
-    std::uint64_t samplesPassedDepth = 0;
+    std::uint64_t samplesPassedDepth = 0;      // … and written
+    RasterTimes times;
 
     RasterStatistics& operator+=(const RasterStatistics& o) {
         trianglesRasterized += o.trianglesRasterized;
         fragmentsShaded += o.fragmentsShaded;
         fragmentsDiscarded += o.fragmentsDiscarded;
+        fragmentsDepthRejected += o.fragmentsDepthRejected;
         samplesCovered += o.samplesCovered;
         samplesPassedDepth += o.samplesPassedDepth;
+        times += o.times;
         return *this;
     }
 };

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <span>
 
@@ -19,6 +20,11 @@ inline constexpr int kSamplePatternUnitsPerPixel = 16;  // offsets are in 1/16 p
 struct SampleOffset {
     std::int8_t x, y;  // from the pixel centre, in 1/16 pixel, y down
 };
+
+// The number of samples in a coverage mask. One sample per pixel is the common case, and the
+// x86-64 baseline has no POPCNT instruction (std::popcount is then a library call), so it is
+// answered without one.
+inline int countSamples(std::uint32_t mask) { return mask <= 1u ? static_cast<int>(mask) : std::popcount(mask); }
 
 // True for 1, 2, 4, 8 and 16.
 bool isSupportedSampleCount(int samples);
