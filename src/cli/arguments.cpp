@@ -56,6 +56,17 @@ int ArgumentCursor::parseThreadCount(const std::string& option, const std::strin
     return value;
 }
 
+bool parseBackendOption(const std::string& word, ArgumentCursor& cursor, BackendOptions& options) {
+    if (word == "--backend") {
+        options.backend = ArgumentCursor::parseRasterBackend(word, cursor.valueFor(word));
+    } else if (word == "--threads") {
+        options.threads = ArgumentCursor::parseThreadCount(word, cursor.valueFor(word));
+    } else {
+        return false;
+    }
+    return true;
+}
+
 double ArgumentCursor::parseDouble(const std::string& option, const std::string& text) {
     char* end = nullptr;
     double value = std::strtod(text.c_str(), &end);

@@ -47,4 +47,23 @@ private:
     std::size_t index_ = 0;
 };
 
+// The options every rendering command takes: --backend tiled|reference and --threads N.
+struct BackendOptions {
+    RasterBackendKind backend = kDefaultRasterBackend;
+    int threads = 0;  // 0: every core
+};
+
+// The help text of BackendOptions, the same for every command.
+inline constexpr const char* kBackendOptionsUsage =
+    R"(  --backend tiled|reference
+                           the rasterizer: tiled (default) bins triangles into tiles and
+                           rasterizes them in parallel; reference walks each triangle's
+                           bounding box, one at a time: the definition the tiled one is
+                           checked against (docs/performance.md)
+  --threads N              use at most N threads (default: every core)
+)";
+
+// Consumes `word` (and its value) when it is one of BackendOptions; false otherwise.
+bool parseBackendOption(const std::string& word, ArgumentCursor& cursor, BackendOptions& options);
+
 }  // namespace rasterpipe::cli

@@ -25,7 +25,7 @@ namespace rasterpipe::cli {
 
 namespace {
 
-constexpr const char* kRenderUsage = R"(usage: rasterpipe render SCENE -o OUT.png [options]
+const std::string kRenderUsage = R"(usage: rasterpipe render SCENE -o OUT.png [options]
 
 SCENE is a JSON scene (.json, docs/scene-format.md) or a glTF 2.0 file (.gltf, .glb).
 
@@ -44,13 +44,7 @@ options:
                            so that --samples 1 renders match llvmpipe pixel for pixel; quad
                            the same with an exact log2, as GPUs do; pixel by the GL formula
                            from each pixel's own derivatives (docs/scene-format.md)
-  --backend tiled|reference
-                           the rasterizer: tiled (default) bins triangles into tiles and
-                           rasterizes them in parallel; reference walks each triangle's
-                           bounding box, one at a time: the definition the tiled one is
-                           checked against (docs/performance.md)
-  --threads N              use at most N threads (default: every core)
-  --scene N                glTF: render scene N instead of the default scene
+)" + std::string(kBackendOptionsUsage) + R"(  --scene N                glTF: render scene N instead of the default scene
   --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
   --stats                  print the time of each stage and what each stage did with the
                            triangles and fragments (three lines after the summary)
@@ -66,8 +60,7 @@ struct RenderCommandOptions {
     std::optional<Vec4f> background;
     Precision precision = Precision::Double;
     TextureLodRule textureLod = kDefaultTextureLodRule;
-    RasterBackendKind backend = kDefaultRasterBackend;
-    int threads = 0;  // every core
+    BackendOptions backend;
     GltfLoadOptions gltf;
     bool quiet = false;
     bool stats = false;
@@ -97,10 +90,7 @@ RenderCommandOptions parseRenderArguments(const Arguments& args) {
             o.precision = text == "float" ? Precision::Float : Precision::Double;
         } else if (word == "--texture-lod") {
             o.textureLod = ArgumentCursor::parseTextureLodRule(word, cursor.valueFor(word));
-        } else if (word == "--backend") {
-            o.backend = ArgumentCursor::parseRasterBackend(word, cursor.valueFor(word));
-        } else if (word == "--threads") {
-            o.threads = ArgumentCursor::parseThreadCount(word, cursor.valueFor(word));
+        } else if (parseBackendOption(word, cursor, o.backend)) {
         } else if (word == "--scene") {
             std::string text = cursor.valueFor(word);
             if (text == "0") o.gltf.sceneIndex = 0;
@@ -152,9 +142,9 @@ int runRender(const Arguments& args) {
     if (o.samples) scene.samples = *o.samples;
     if (o.background) scene.background = srgbToLinear(*o.background);
 
-    ThreadLimit threadLimit(o.threads);
+    ThreadLimit threadLimit(o.backend.threads);
     RenderOptions renderOptions;
-    renderOptions.backendKind = o.backend;
+    renderOptions.backendKind = o.backend.backend;
     renderOptions.precision = o.precision;
     renderOptions.textureLod = o.textureLod;
     renderOptions.measureTimes = o.stats;

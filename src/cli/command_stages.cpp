@@ -18,6 +18,7 @@
 #include <rasterpipe/raster/fixed_point.hpp>
 #include <rasterpipe/raster/sample_pattern.hpp>
 
+#include <rasterpipe/parallel/thread_limit.hpp>
 #include <rasterpipe/scene/scene_file.hpp>
 
 #include "arguments.hpp"
@@ -28,7 +29,7 @@ namespace rasterpipe::cli {
 
 namespace {
 
-constexpr const char* kStagesUsage = R"(usage: rasterpipe stages SCENE -o DIR [options]
+const std::string kStagesUsage = R"(usage: rasterpipe stages SCENE -o DIR [options]
 
 Renders SCENE and writes into DIR (which must exist):
   1-world.png    world space from an overview camera: the scene, the eye and its frustum
@@ -42,7 +43,7 @@ Renders SCENE and writes into DIR (which must exist):
 options:
   --width W, --height H    picture size (default: the scene's aspect ratio, fitted to 400x300)
   --samples N              samples per pixel (default: the scene's)
-  --scene N, --camera N|NAME   glTF: as for render
+)" + std::string(kBackendOptionsUsage) + R"(  --scene N, --camera N|NAME   glTF: as for render
   -q, --quiet              print nothing on success
 
 exit codes: 0 written, 2 bad input, 3 internal error
@@ -56,6 +57,7 @@ struct StagesOptions {
     std::string scenePath;
     std::string outputDir;
     std::optional<int> width, height, samples;
+    BackendOptions backend;
     GltfLoadOptions gltf;
     bool quiet = false;
 };
@@ -71,6 +73,7 @@ StagesOptions parseStagesArguments(const Arguments& args) {
         else if (word == "--samples") {
             o.samples = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
             if (!isSupportedSampleCount(*o.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
+        } else if (parseBackendOption(word, cursor, o.backend)) {
         } else if (word == "--scene") {
             std::string text = cursor.valueFor(word);
             o.gltf.sceneIndex = text == "0" ? 0 : ArgumentCursor::parsePositiveInt(word, text);
@@ -117,9 +120,11 @@ int runStages(const Arguments& args) {
     scene.height = *o.height;
     if (o.samples) scene.samples = *o.samples;
 
+    ThreadLimit threadLimit(o.backend.threads);
     debug::StageRecorder recorder;
     RenderOptions options;
     options.observer = &recorder;
+    options.backendKind = o.backend.backend;
     RenderResult result = renderScene(scene, options);
     std::vector<debug::StagePicture> pictures = debug::makeStagePictures(scene, recorder.recording(), result.framebuffer);
     for (const debug::StagePicture& picture : pictures) writeSrgb8Image(dir / picture.fileName, picture.image);

@@ -11,6 +11,7 @@
 #include <rasterpipe/debug/trace_target.hpp>
 #include <rasterpipe/io/atomic_output.hpp>
 #include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/parallel/thread_limit.hpp>
 #include <rasterpipe/pipeline/render.hpp>
 #include <rasterpipe/raster/fixed_point.hpp>
 #include <rasterpipe/raster/sample_pattern.hpp>
@@ -46,6 +47,10 @@ options:
   --width W, --height H    image size, as for render
   --samples N              samples per pixel, as for render
   --texture-lod llvmpipe|quad|pixel   texture level of detail, as for render
+  --backend tiled|reference   the back end whose frame is traced (default tiled): the
+                           tracer steps through the reference back end, and checks that the
+                           tiled one renders the same frame, bit for bit (said on stderr)
+  --threads N              as for render
   --scene N, --camera N|NAME   glTF: as for render
 
 exit codes: 0 traced, 2 bad input (a pixel outside the image, no such triangle), 3 internal error
@@ -57,6 +62,7 @@ struct TraceOptions {
     std::optional<std::string> output;
     std::optional<int> width, height, samples;
     TextureLodRule textureLod = kDefaultTextureLodRule;
+    BackendOptions backend;
     GltfLoadOptions gltf;
     bool json = false;
 };
@@ -77,6 +83,7 @@ TraceOptions parseTraceArguments(const Arguments& args) {
             if (!isSupportedSampleCount(*o.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
         } else if (word == "--texture-lod") {
             o.textureLod = ArgumentCursor::parseTextureLodRule(word, cursor.valueFor(word));
+        } else if (parseBackendOption(word, cursor, o.backend)) {
         } else if (word == "--scene") {
             std::string text = cursor.valueFor(word);
             o.gltf.sceneIndex = text == "0" ? 0 : ArgumentCursor::parsePositiveInt(word, text);
@@ -135,12 +142,25 @@ int runTrace(const Arguments& args) {
         request.triangleIndex = triangle.triangleIndex;
     }
 
+    ThreadLimit threadLimit(o.backend.threads);
     debug::PipelineTracer tracer(request, o.scenePath);
     RenderOptions options;
     options.observer = &tracer;
     options.textureLod = o.textureLod;
     options.backend = &tracer;
-    renderScene(scene, options);
+    RenderResult traced = renderScene(scene, options);
+    if (o.backend.backend != RasterBackendKind::Reference) {
+        // The tracer steps through the reference back end; the frame the user asked about is
+        // the other back end's, so check that it is the same frame, and say so.
+        RenderOptions plain;
+        plain.backendKind = o.backend.backend;
+        plain.textureLod = o.textureLod;
+        bool identical = renderScene(scene, plain).framebuffer.identicalTo(traced.framebuffer);
+        std::cerr << "rasterpipe trace: traced with the reference back end, which the tracer steps through; the "
+                  << rasterBackendName(o.backend.backend) << " back end renders this frame "
+                  << (identical ? "bit-identically (checked)" : "DIFFERENTLY (a bug: please report it)") << "\n";
+        if (!identical) return kExitInternalError;
+    }
 
     std::string report;
     if (request.kind == debug::TraceRequest::Kind::Pixel) {

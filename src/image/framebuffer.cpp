@@ -1,6 +1,7 @@
 #include <rasterpipe/image/framebuffer.hpp>
 
 #include <algorithm>
+#include <cstring>
 
 #include <rasterpipe/image/srgb.hpp>
 #include <rasterpipe/parallel/parallel_for.hpp>
@@ -22,6 +23,13 @@ Framebuffer::Framebuffer(int width, int height, int samplesPerPixel)
 void Framebuffer::clear(Vec4f linearColor, float depth) {
     std::fill(color_.begin(), color_.end(), linearColor);
     std::fill(depth_.begin(), depth_.end(), depth);
+}
+
+bool Framebuffer::identicalTo(const Framebuffer& other) const {
+    if (width_ != other.width_ || height_ != other.height_ || samples_ != other.samples_) return false;
+    // Bits, not values: -0 and 0 differ, and a NaN equals itself.
+    return std::memcmp(color_.data(), other.color_.data(), color_.size() * sizeof(Vec4f)) == 0 &&
+           std::memcmp(depth_.data(), other.depth_.data(), depth_.size() * sizeof(float)) == 0;
 }
 
 LinearImage Framebuffer::resolve() const {

@@ -42,6 +42,21 @@ add_test(NAME trace.golden.pixel-32-24-text
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_golden_trace.cmake)
 set_tests_properties(trace.golden.pixel-32-24-text PROPERTIES LABELS "cli;golden")
 
+# `trace` steps through the reference back end; with the tiled one (the default) asked for, it
+# renders the frame with it too and says whether the two frames are the same, bit for bit.
+# A showcase pixel at 4 samples: MSAA, blending-free, many triangles and tiles.
+foreach(target_scene IN ITEMS "${debug_scene}|--pixel|32,24" "scenes/showcase.json|--pixel|400,300|--samples|4")
+  string(REPLACE "|" ";" trace_args "${target_scene}")
+  list(GET trace_args 0 scene_name)
+  get_filename_component(scene_name "${scene_name}" NAME_WE)
+  add_test(NAME trace.checks_tiled_backend.${scene_name}
+    COMMAND rasterpipe trace ${trace_args} --backend tiled
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(trace.checks_tiled_backend.${scene_name} PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "the tiled back end renders this frame bit-identically \\(checked\\)"
+    FAIL_REGULAR_EXPRESSION "DIFFERENTLY")
+endforeach()
+
 # The four stage pictures and stages.json of the debug scene at 320x240.
 add_test(NAME stages.golden.two-triangles
   COMMAND ${CMAKE_COMMAND}

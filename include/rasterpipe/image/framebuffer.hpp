@@ -49,6 +49,9 @@ public:
     float* depthSamples(int x, int y) { return &depth_[index(x, y, 0)]; }
     const float* depthSamples(int x, int y) const { return &depth_[index(x, y, 0)]; }
 
+    // True when both hold the same size and every colour and depth sample has the same bits.
+    bool identicalTo(const Framebuffer& other) const;
+
     // The mean of each pixel's samples, in linear light (a box filter over the pixel).
     LinearImage resolve() const;
 
