@@ -33,6 +33,7 @@ foreach(property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTOR
     set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${property} "${existing}")
   endif()
 endforeach()
+find_package(PNG REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)

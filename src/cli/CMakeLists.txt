@@ -8,9 +8,15 @@ add_executable(rasterpipe
   command_stages.cpp
   command_bench.cpp
   frame_statistics.cpp)
+# No OpenImageIO here (it costs ~0.5 s of start-up, docs/performance.md): `compare`, texture
+# decoding and non-PNG writes run in librasterpipe_oiio.so (src/oiio), built beside the
+# executable and loaded on first use.
 target_link_libraries(rasterpipe PRIVATE
   rasterpipe_scene rasterpipe_pipeline rasterpipe_image rasterpipe_io
-  rasterpipe_orientation rasterpipe_parallel rasterpipe_compare rasterpipe_gltf rasterpipe_debug
-  rasterpipe_warnings)
+  rasterpipe_orientation rasterpipe_parallel rasterpipe_thresholds rasterpipe_oiio_loader rasterpipe_gltf
+  rasterpipe_debug rasterpipe_warnings)
+add_dependencies(rasterpipe rasterpipe_oiio_module)
 target_link_libraries(rasterpipe PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(rasterpipe PRIVATE RASTERPIPE_VERSION="${PROJECT_VERSION}")
+include(GNUInstallDirs)
+install(TARGETS rasterpipe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

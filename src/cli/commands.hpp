@@ -12,7 +12,7 @@ using Arguments = std::vector<std::string>;
 
 int runRender(const Arguments& args);   // command_render.cpp
 int runOrient(const Arguments& args);   // command_orient.cpp
-int runCompare(const Arguments& args);  // command_compare.cpp
+int runCompare(const Arguments& args);  // command_compare.cpp (runs in the OpenImageIO module)
 int runTrace(const Arguments& args);    // command_trace.cpp
 int runStages(const Arguments& args);   // command_stages.cpp
 int runBench(const Arguments& args);    // command_bench.cpp

@@ -8,5 +8,8 @@ inline constexpr int kExitSuccess = 0;        // done (for `compare`: pass or wa
 inline constexpr int kExitFailure = 1;        // `compare`: the images differ beyond the thresholds
 inline constexpr int kExitBadInput = 2;       // bad command line, unreadable or invalid input file
 inline constexpr int kExitInternalError = 3;  // a bug in rasterpipe: please report it
+// An incomplete installation: the OpenImageIO module (librasterpipe_oiio.so, beside the
+// executable or in lib/rasterpipe) is missing or cannot be loaded; oiio/oiio_module.hpp.
+inline constexpr int kExitMissingModule = 4;
 
 }  // namespace rasterpipe::cli

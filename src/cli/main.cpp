@@ -1,11 +1,12 @@
 // rasterpipe: the command-line tool. Dispatches to one function per subcommand and turns
-// the two kinds of failure into the documented exit codes (exit_codes.hpp).
+// the kinds of failure into the documented exit codes (exit_codes.hpp).
 #include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/oiio/oiio_module.hpp>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -32,7 +33,8 @@ commands:
                          render a scene N times and print its frame times on one line
   --version              print the version
 
-exit codes: 0 success, 1 images differ (compare), 2 bad input, 3 internal error
+exit codes: 0 success, 1 images differ (compare), 2 bad input, 3 internal error,
+            4 the OpenImageIO module (librasterpipe_oiio.so) is missing
 run 'rasterpipe COMMAND --help' for a command's options
 )";
 
@@ -66,6 +68,9 @@ int main(int argc, char** argv) {
     } catch (const rasterpipe::InputError& error) {
         std::cerr << "rasterpipe " << command << ": " << error.what() << "\n";
         return kExitBadInput;
+    } catch (const rasterpipe::OiioModuleUnavailable& error) {
+        std::cerr << "rasterpipe " << command << ": " << error.what() << "\n";
+        return kExitMissingModule;
     } catch (const std::exception& error) {
         std::cerr << "rasterpipe " << command << ": internal error: " << error.what() << "\n";
         return kExitInternalError;

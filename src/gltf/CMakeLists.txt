@@ -1,4 +1,5 @@
-# glTF 2.0 through tinygltf (a Debian shared library) with images decoded by OpenImageIO.
+# glTF 2.0 through tinygltf (a Debian shared library) with images decoded by OpenImageIO in
+# the OpenImageIO module (src/oiio), loaded only when a file has images.
 add_library(rasterpipe_gltf STATIC
   gltf_accessor.cpp
   gltf_geometry.cpp
@@ -7,4 +8,4 @@ add_library(rasterpipe_gltf STATIC
   gltf_scene.cpp)
 target_link_libraries(rasterpipe_gltf
   PUBLIC rasterpipe_pipeline rasterpipe_io
-  PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO rasterpipe_image rasterpipe_warnings)
+  PRIVATE TinyGLTF::TinyGLTF rasterpipe_oiio_loader rasterpipe_image rasterpipe_warnings)

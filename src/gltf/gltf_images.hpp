@@ -1,4 +1,5 @@
-// Decoding glTF images (§3.8.3) through OpenImageIO, from tinygltf's image-loading hook.
+// Decoding glTF images (§3.8.3) from tinygltf's image-loading hook, through OpenImageIO in
+// the OpenImageIO module (oiio/oiio_module.hpp), which is loaded only when a scene has images.
 //
 // Implements: the hook (bytes of an embedded data URI, an external file or a buffer view →
 // linear-light RGBA float, sRGB-decoded with the exact transfer function), the mip chain
@@ -9,6 +10,7 @@
 // ignored), 16-bit precision beyond float.
 #pragma once
 
+#include <exception>
 #include <map>
 #include <memory>
 #include <string>
@@ -32,7 +34,8 @@ public:
     void install(tinygltf::TinyGLTF& loader);
 
     // After loading: decodes images stored in buffer views (checked against their buffers
-    // here, because tinygltf does not check them) and notes every image that failed.
+    // here, because tinygltf does not check them) and notes every image that failed. Throws
+    // OiioModuleUnavailable when the module that decodes images cannot be loaded.
     void finish(const tinygltf::Model& model);
 
     // The decoded texture of images[index], or null with the reason in warnings().
@@ -47,10 +50,8 @@ private:
     std::string file_;
     std::map<int, std::shared_ptr<const Texture>> textures_;
     std::map<int, std::string> failures_;
+    std::exception_ptr moduleUnavailable_;  // rethrown by finish()
 };
-
-// Decodes PNG/JPEG/… bytes into level 0 (sRGB-decoded when `srgb`). Throws std::runtime_error.
-TextureLevel decodeImageBytes(const unsigned char* bytes, std::size_t size, bool srgb);
 
 // Appends levels 1 … n to `texture` from its level 0 (box filter in linear light).
 void buildMipChain(Texture& texture);

@@ -1,3 +1,4 @@
-add_library(rasterpipe_image STATIC color.cpp framebuffer.cpp png_output.cpp)
+# PNG through libpng; other formats through the OpenImageIO module (src/oiio), loaded on use.
+add_library(rasterpipe_image STATIC color.cpp framebuffer.cpp png_writer.cpp png_output.cpp)
 target_link_libraries(rasterpipe_image PUBLIC rasterpipe_math rasterpipe_io rasterpipe_parallel
-  PRIVATE OpenImageIO::OpenImageIO rasterpipe_warnings)
+  PRIVATE PNG::PNG rasterpipe_oiio_loader rasterpipe_warnings)

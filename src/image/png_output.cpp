@@ -1,24 +1,24 @@
 #include <rasterpipe/image/png_output.hpp>
 
-#include <OpenImageIO/imageio.h>
+#include <algorithm>
+#include <cctype>
+#include <string>
 
-#include <rasterpipe/io/atomic_output.hpp>
-#include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/image/png_writer.hpp>
+#include <rasterpipe/oiio/oiio_module.hpp>
 
 namespace rasterpipe {
 
 void writeSrgb8Image(const std::filesystem::path& path, const Srgb8Image& image) {
-    writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
-        auto out = OIIO::ImageOutput::create(temporary.string());
-        if (!out) throw InputError(path.string(), "", "cannot write this image format: " + OIIO::geterror());
-        OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8);
-        spec.attribute("oiio:ColorSpace", "sRGB");
-        spec.attribute("Software", "rasterpipe");
-        if (!out->open(temporary.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, image.bytes.data()) ||
-            !out->close()) {
-            throw InputError(path.string(), "", "cannot write the image: " + out->geterror());
-        }
-    });
+    std::string extension = path.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (extension == ".png") {
+        writeSrgb8Png(path, image);
+    } else {
+        oiioModule("to write " + (extension.empty() ? std::string("files without an extension") : extension + " files"))
+            .writeSrgb8Image(path, image);
+    }
 }
 
 }  // namespace rasterpipe

@@ -2,7 +2,7 @@
 # differential test against Mesa's llvmpipe (gl_reference/, built when EGL and GLES are found).
 rasterpipe_add_unit_test(gltf_tests
   SOURCES test_gltf_loader.cpp test_gltf_errors.cpp test_large_world.cpp test_json_scene_format.cpp test_gltf_mutations.cpp
-  LIBS rasterpipe_gltf rasterpipe_scene rasterpipe_pipeline rasterpipe_image)
+  LIBS rasterpipe_gltf rasterpipe_scene rasterpipe_pipeline rasterpipe_image rasterpipe_oiio_module_code)
 
 # One golden test per feature; 160×120, one sample: pixel-centre sampling, no coverage sums,
 # so every test is an exact match (the defaults).
@@ -79,7 +79,8 @@ set(gltf_differential_scenes
   "minification;minification.gltf;")
 if(RASTERPIPE_GLES_FOUND)
   add_executable(gl_reference gl_reference/gl_reference.cpp)
-  target_link_libraries(gl_reference PRIVATE rasterpipe_gltf rasterpipe_image PkgConfig::RASTERPIPE_GLES rasterpipe_warnings)
+  target_link_libraries(gl_reference PRIVATE rasterpipe_gltf rasterpipe_image rasterpipe_oiio_module_code
+    PkgConfig::RASTERPIPE_GLES rasterpipe_warnings)
   file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/llvmpipe)
   set(index 0)
   list(LENGTH gltf_differential_scenes n)

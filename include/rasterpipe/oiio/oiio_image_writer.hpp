@@ -1,0 +1,19 @@
+// Writing 8-bit sRGB pixels through OpenImageIO, in any format it knows by the file's
+// extension, atomically (io/atomic_output.hpp): no partial file, an existing file untouched.
+//
+// This is the general path; the `rasterpipe` executable reaches it through the OpenImageIO
+// module (oiio/oiio_module.hpp) for every format but PNG, which image/png_writer.hpp writes
+// with libpng (tests/image/test_png_writer.cpp shows both write the same pixels).
+#pragma once
+
+#include <filesystem>
+
+#include <rasterpipe/image/framebuffer.hpp>
+
+namespace rasterpipe {
+
+// Tags the image sRGB and "Software: rasterpipe". Throws InputError naming the file when
+// OpenImageIO does not know the format or cannot write it.
+void writeSrgb8ImageWithOiio(const std::filesystem::path& path, const Srgb8Image& image);
+
+}  // namespace rasterpipe

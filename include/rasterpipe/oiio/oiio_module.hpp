@@ -1,0 +1,72 @@
+// The OpenImageIO module: every part of rasterpipe that needs OpenImageIO, behind one small
+// interface, in a shared module (librasterpipe_oiio.so) that the `rasterpipe` executable
+// loads with dlopen(3) the first time it needs it.
+//
+// Why: Debian 12's OpenImageIO pulls in OpenCV, GDAL, DCMTK, libheif … — 255 shared
+// libraries whose mapping, relocation and symbol lookup cost ~0.5 s before main() in every
+// process that links it (docs/performance.md, "Start-up"). Most commands never touch an
+// image file through it: `--version`, `orient`, and `render` to a PNG (written by libpng,
+// image/png_writer.hpp). Only `compare`, decoding a glTF scene's images and writing an image
+// in another format than PNG load the module.
+//
+// Where it is looked for (oiio_module_loader.cpp): first code linked into the program itself
+// (the unit tests link it directly), then next to the running executable (the build tree:
+// build/…/src/cli/), then in the install tree's lib/rasterpipe/ relative to the executable.
+//
+// Not here: the implementations (oiio_module_entry.cpp and the files it calls), the PNG path
+// that does not need OpenImageIO.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include <rasterpipe/compare/compare_request.hpp>
+#include <rasterpipe/image/framebuffer.hpp>
+#include <rasterpipe/scene/texture.hpp>
+
+namespace rasterpipe {
+
+// Bumped whenever OiioModule changes, so that a module of another build is refused rather
+// than called through a different virtual table. Part of the entry point's name too.
+inline constexpr int kOiioModuleInterfaceVersion = 1;
+inline constexpr const char* kOiioModuleFileName = "librasterpipe_oiio.so";
+// The module's one exported function; it returns the module's single OiioModule.
+inline constexpr const char* kOiioModuleEntryPoint = "rasterpipe_oiio_module_v1";
+
+class OiioModule {
+public:
+    virtual ~OiioModule() = default;
+
+    // The rasterpipe version and interface version the module was built with; the loader
+    // refuses a module whose pair differs from the program's.
+    virtual const char* rasterpipeVersion() const = 0;
+    virtual int interfaceVersion() const = 0;
+
+    // Writes 8-bit sRGB pixels in the format the extension names (writeFileAtomically).
+    // Throws InputError naming the file when the format is unknown or the write fails.
+    virtual void writeSrgb8Image(const std::filesystem::path& path, const Srgb8Image& image) const = 0;
+
+    // Decodes PNG/JPEG/BMP/GIF/WebP bytes into a texture level, sRGB-decoded when `srgb`
+    // (oiio/oiio_image_decoder.hpp). Throws std::runtime_error saying why it cannot.
+    virtual TextureLevel decodeImageBytes(const unsigned char* bytes, std::size_t size, bool srgb) const = 0;
+
+    // `rasterpipe compare` once its command line is parsed (compare/compare_request.hpp):
+    // prints its report on standard output. Throws InputError for trouble with one image pair.
+    virtual compare::CompareOutcome runComparison(const compare::CompareRequest& request) const = 0;
+};
+
+// The module could not be found or loaded, or belongs to another build. The CLI prints the
+// message and exits with kExitMissingModule (src/cli/exit_codes.hpp).
+class OiioModuleUnavailable : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// The module, loaded on the first call (thread-safe). `purpose` says what needed it, for
+// the message: "to compare images", "to decode the scene's images", "to write .tif files".
+// Throws OiioModuleUnavailable.
+const OiioModule& oiioModule(const std::string& purpose);
+
+}  // namespace rasterpipe

@@ -1,0 +1,40 @@
+// The implementation of OiioModule (oiio/oiio_module.hpp) and the module's one exported
+// function. Built twice over the same object: into librasterpipe_oiio.so, which the
+// `rasterpipe` executable loads, and into programs that link OpenImageIO anyway (tests,
+// benchmarks), where oiio_module_loader.cpp finds the function without dlopen.
+#include <rasterpipe/compare/compare_request.hpp>
+#include <rasterpipe/oiio/oiio_image_decoder.hpp>
+#include <rasterpipe/oiio/oiio_image_writer.hpp>
+#include <rasterpipe/oiio/oiio_module.hpp>
+
+namespace rasterpipe {
+
+namespace {
+
+class OiioModuleImplementation final : public OiioModule {
+public:
+    const char* rasterpipeVersion() const override { return RASTERPIPE_VERSION; }
+    int interfaceVersion() const override { return kOiioModuleInterfaceVersion; }
+
+    void writeSrgb8Image(const std::filesystem::path& path, const Srgb8Image& image) const override {
+        writeSrgb8ImageWithOiio(path, image);
+    }
+
+    TextureLevel decodeImageBytes(const unsigned char* bytes, std::size_t size, bool srgb) const override {
+        return decodeImageBytesWithOiio(bytes, size, srgb);
+    }
+
+    compare::CompareOutcome runComparison(const compare::CompareRequest& request) const override {
+        return compare::runComparison(request);
+    }
+};
+
+}  // namespace
+
+}  // namespace rasterpipe
+
+// Its name is kOiioModuleEntryPoint; oiio_module.map exports it and nothing else.
+extern "C" [[gnu::visibility("default")]] const rasterpipe::OiioModule* rasterpipe_oiio_module_v1() {
+    static const rasterpipe::OiioModuleImplementation module;
+    return &module;
+}
