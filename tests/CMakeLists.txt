@@ -17,6 +17,7 @@ function(rasterpipe_add_unit_test name)
 endfunction()
 
 add_subdirectory(math)
+add_subdirectory(image)
 add_subdirectory(pipeline)
 add_subdirectory(scene)
 add_subdirectory(orientation)

@@ -1,0 +1,5 @@
+# Writing images: the libpng PNG writer against OpenImageIO's, and the format dispatch.
+# Links the OpenImageIO module's code directly (reading back, the OpenImageIO writer).
+rasterpipe_add_unit_test(image_tests
+  SOURCES test_png_writer.cpp
+  LIBS rasterpipe_image rasterpipe_oiio rasterpipe_oiio_module_code OpenImageIO::OpenImageIO)
