@@ -5,9 +5,37 @@
 
 #include <tiny_gltf.h>
 
+#include <rasterpipe/image/png_reader.hpp>
+#include <rasterpipe/image/srgb.hpp>
 #include <rasterpipe/oiio/oiio_module.hpp>
 
 namespace rasterpipe::gltf {
+
+DecodedImage decodeImageBytes(const unsigned char* bytes, std::size_t size) {
+    if (isPngSignature(bytes, size)) return decodePngBytes(bytes, size);
+    return oiioModule("to decode the scene's images that are not PNGs").decodeImageBytes(bytes, size);
+}
+
+TextureLevel textureLevelFrom(const DecodedImage& image, bool srgb) {
+    TextureLevel level;
+    level.width = image.width;
+    level.height = image.height;
+    level.texels.resize(static_cast<std::size_t>(image.width) * image.height);
+    auto decode = [srgb](float v) { return srgb ? static_cast<float>(decodeSrgb(v)) : v; };
+    const int channels = image.channels;
+    for (std::size_t i = 0; i < level.texels.size(); ++i) {
+        const float* p = &image.values[i * channels];
+        Vec4f t;
+        switch (channels) {
+            case 1: t = {decode(p[0]), decode(p[0]), decode(p[0]), 1}; break;  // grey
+            case 2: t = {decode(p[0]), decode(p[0]), decode(p[0]), p[1]}; break;  // grey + alpha
+            case 3: t = {decode(p[0]), decode(p[1]), decode(p[2]), 1}; break;
+            default: t = {decode(p[0]), decode(p[1]), decode(p[2]), p[3]}; break;
+        }
+        level.texels[i] = t;
+    }
+    return level;
+}
 
 void buildMipChain(Texture& texture) {
     while (!texture.levels.empty()) {
@@ -59,8 +87,7 @@ void ImageDecoder::decode(int imageIndex, const std::string& name, const unsigne
         auto texture = std::make_shared<Texture>();
         texture->name = name;
         // Every texture rasterpipe samples (base colour, emissive) is sRGB-encoded (§3.9.2, §3.9.3).
-        const OiioModule& oiio = oiioModule("to decode the scene's images");
-        texture->levels.push_back(oiio.decodeImageBytes(bytes, size, true));
+        texture->levels.push_back(textureLevelFrom(decodeImageBytes(bytes, size), true));
         buildMipChain(*texture);
         textures_[imageIndex] = std::move(texture);
     } catch (const OiioModuleUnavailable&) {

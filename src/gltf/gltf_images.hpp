@@ -1,5 +1,6 @@
-// Decoding glTF images (§3.8.3) from tinygltf's image-loading hook, through OpenImageIO in
-// the OpenImageIO module (oiio/oiio_module.hpp), which is loaded only when a scene has images.
+// Decoding glTF images (§3.8.3) from tinygltf's image-loading hook: PNGs through libpng,
+// other formats through OpenImageIO in the OpenImageIO module (oiio/oiio_module.hpp), which is
+// loaded only when a scene has such an image.
 //
 // Implements: the hook (bytes of an embedded data URI, an external file or a buffer view →
 // linear-light RGBA float, sRGB-decoded with the exact transfer function), the mip chain
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include <rasterpipe/image/decoded_image.hpp>
 #include <rasterpipe/scene/texture.hpp>
 
 namespace tinygltf {
@@ -52,6 +54,15 @@ private:
     std::map<int, std::string> failures_;
     std::exception_ptr moduleUnavailable_;  // rethrown by finish()
 };
+
+// Decodes an image's bytes: a PNG through libpng (image/png_reader.hpp), any other format
+// through OpenImageIO in the OpenImageIO module, loaded only then. Throws std::runtime_error
+// for bytes that cannot be decoded, OiioModuleUnavailable when the module is needed and missing.
+DecodedImage decodeImageBytes(const unsigned char* bytes, std::size_t size);
+
+// A texture's level 0 from decoded channel values, sRGB-decoded (exact transfer function)
+// when `srgb`; grey becomes RGB, a missing alpha 1.
+TextureLevel textureLevelFrom(const DecodedImage& image, bool srgb);
 
 // Appends levels 1 … n to `texture` from its level 0 (box filter in linear light).
 void buildMipChain(Texture& texture);

@@ -12,6 +12,8 @@
 #include <rasterpipe/io/atomic_output.hpp>
 #include <rasterpipe/io/input_error.hpp>
 
+#include "libpng_errors.hpp"
+
 namespace rasterpipe {
 
 namespace {
@@ -19,21 +21,6 @@ namespace {
 // OpenImageIO's default for PNG ("png:compressionLevel"), so that both writers make files
 // of about the same size for the same time.
 constexpr int kZlibCompressionLevel = 6;
-
-// libpng reports errors by calling a handler that must not return; ours keeps the message
-// and longjmps back to the setjmp in encodePng. The message lives in plain storage because
-// nothing with a destructor may be skipped by that longjmp.
-struct PngFailure {
-    char message[256] = "";
-};
-
-[[noreturn]] void onPngError(png_structp png, png_const_charp message) {
-    auto* failure = static_cast<PngFailure*>(png_get_error_ptr(png));
-    std::snprintf(failure->message, sizeof failure->message, "%s", message);
-    png_longjmp(png, 1);
-}
-
-void onPngWarning(png_structp, png_const_charp) {}  // nothing we write can warn
 
 int pngColorType(int channels) {
     switch (channels) {
@@ -45,7 +32,7 @@ int pngColorType(int channels) {
 }
 
 // Encodes `rows` into `file`. Only trivially destructible objects live in this frame,
-// which libpng's longjmp may leave (see PngFailure). Returns false with failure->message.
+// which libpng's longjmp may leave (libpng_errors.hpp). Returns false with failure->message.
 bool encodePng(std::FILE* file, const Srgb8Image& image, png_bytep* rows, PngFailure* failure) {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, failure, onPngError, onPngWarning);
     if (!png) {

@@ -20,8 +20,8 @@ public:
         writeSrgb8ImageWithOiio(path, image);
     }
 
-    TextureLevel decodeImageBytes(const unsigned char* bytes, std::size_t size, bool srgb) const override {
-        return decodeImageBytesWithOiio(bytes, size, srgb);
+    DecodedImage decodeImageBytes(const unsigned char* bytes, std::size_t size) const override {
+        return decodeImageBytesWithOiio(bytes, size);
     }
 
     compare::CompareOutcome runComparison(const compare::CompareRequest& request) const override {

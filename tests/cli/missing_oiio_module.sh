@@ -47,9 +47,15 @@ expect 4 "librasterpipe_oiio.so, which rasterpipe needs to compare images" compa
   "$alone" compare "$work/cube.png" "$work/cube.png"
 expect 4 "neither $work/alone/bin/librasterpipe_oiio.so nor" compare-missing-names-paths \
   "$alone" compare "$work/cube.png" "$work/cube.png"
-expect 4 "which rasterpipe needs to decode the scene's images" textured-gltf-missing \
-  "$alone" render "$source_dir/scenes/gltf/sampler_wrap.gltf" -o "$work/textured.png"
-[ ! -e "$work/textured.png" ] || fail "textured-gltf-missing: an output file was written"
+# PNG textures are decoded by libpng; a BMP texture needs OpenImageIO.
+expect 0 "wrote" png-textured-gltf "$alone" render "$source_dir/scenes/gltf/sampler_wrap.gltf" -o "$work/png-textured.png"
+mkdir -p "$work/bmp"
+cp "$source_dir/scenes/gltf/external_files.bin" "$work/bmp/"
+sed 's/external_checker\.png/external_checker.bmp/' "$source_dir/scenes/gltf/external_files.gltf" > "$work/bmp/scene.gltf"
+oiiotool "$source_dir/scenes/gltf/external_checker.png" -o "$work/bmp/external_checker.bmp"
+expect 4 "which rasterpipe needs to decode the scene's images that are not PNGs" bmp-textured-gltf-missing \
+  "$alone" render "$work/bmp/scene.gltf" -o "$work/textured.png"
+[ ! -e "$work/textured.png" ] || fail "bmp-textured-gltf-missing: an output file was written"
 # Bad input is still reported as such (exit 2), before anything needs the module.
 expect 2 "expected two arguments" compare-bad-command-line "$alone" compare "$work/cube.png"
 
@@ -62,8 +68,7 @@ expect 4 "invalid ELF header" compare-broken-module-says-why "$alone" compare "$
 if cmake --install "$build_dir" --prefix "$work/installed" > "$work/install.log" 2>&1; then
   installed="$work/installed/bin/rasterpipe"
   expect 0 "PASS" installed-compare "$installed" compare "$work/cube.png" "$work/cube.png"
-  expect 0 "wrote" installed-textured-gltf "$installed" render "$source_dir/scenes/gltf/sampler_wrap.gltf" \
-    -o "$work/installed-textured.png" --width 64
+  expect 0 "wrote" installed-bmp-textured-gltf "$installed" render "$work/bmp/scene.gltf" -o "$work/installed-textured.png"
 else
   fail "cmake --install: $(cat "$work/install.log")"
 fi

@@ -2,7 +2,8 @@
 # Which commands load OpenImageIO (docs/performance.md, "Start-up"): the dynamic loader's own
 # log (LD_DEBUG=libs) of every library a process loads must not name libOpenImageIO for the
 # commands that do not read images through it, and must name it for those that do (so that
-# the check can see it at all).
+# the check can see it at all). A glTF scene whose texture is a BMP (through OpenImageIO)
+# must render exactly as the same scene with the PNG it was converted from (through libpng).
 # usage: startup_libraries.sh RASTERPIPE SOURCE_DIR
 set -u
 rasterpipe=$1
@@ -45,9 +46,20 @@ mkdir -p "$work/stages"
 loads_oiio no stages stages "$source_dir/scenes/debug/two-triangles.json" -o "$work/stages"
 loads_oiio no trace trace "$source_dir/scenes/debug/two-triangles.json" --pixel 32,24
 loads_oiio no compare-help compare --help
+loads_oiio no render-png-textured-gltf render "$source_dir/scenes/gltf/sampler_wrap.gltf" -o "$work/textured.png" --width 64
+loads_oiio no render-png-file-textured-gltf render "$source_dir/scenes/gltf/external_files.gltf" -o "$work/png-texture.png"
 # The paths that need OpenImageIO load it, through the module.
 loads_oiio yes compare compare "$work/cube.png" "$work/cube.png"
-loads_oiio yes render-textured-gltf render "$source_dir/scenes/gltf/sampler_wrap.gltf" -o "$work/textured.png" --width 64
+# external_files.gltf with its PNG texture converted to BMP (lossless, the same 8-bit values).
+mkdir -p "$work/bmp"
+cp "$source_dir/scenes/gltf/external_files.bin" "$work/bmp/"
+sed 's/external_checker\.png/external_checker.bmp/' "$source_dir/scenes/gltf/external_files.gltf" > "$work/bmp/scene.gltf"
+oiiotool "$source_dir/scenes/gltf/external_checker.png" -o "$work/bmp/external_checker.bmp"
+loads_oiio yes render-bmp-textured-gltf render "$work/bmp/scene.gltf" -o "$work/bmp-texture.png"
+if ! cmp -s "$work/png-texture.png" "$work/bmp-texture.png"; then
+  failures=$((failures + 1))
+  echo "FAIL the BMP-textured render differs from the PNG-textured one"
+fi
 
 if [ $failures -ne 0 ]; then
   echo "$failures case(s) failed"

@@ -5,9 +5,10 @@
 // Why: Debian 12's OpenImageIO pulls in OpenCV, GDAL, DCMTK, libheif … — 255 shared
 // libraries whose mapping, relocation and symbol lookup cost ~0.5 s before main() in every
 // process that links it (docs/performance.md, "Start-up"). Most commands never touch an
-// image file through it: `--version`, `orient`, and `render` to a PNG (written by libpng,
-// image/png_writer.hpp). Only `compare`, decoding a glTF scene's images and writing an image
-// in another format than PNG load the module.
+// image file through it: `--version`, `orient`, `render` to a PNG (written by libpng,
+// image/png_writer.hpp) even with PNG textures (decoded by libpng, image/png_reader.hpp).
+// Only `compare`, decoding a texture that is not a PNG (JPEG, BMP, GIF, WebP) and writing an
+// image in another format than PNG load the module.
 //
 // Where it is looked for (oiio_module_loader.cpp): first code linked into the program itself
 // (the unit tests link it directly), then next to the running executable (the build tree:
@@ -23,8 +24,8 @@
 #include <string>
 
 #include <rasterpipe/compare/compare_request.hpp>
+#include <rasterpipe/image/decoded_image.hpp>
 #include <rasterpipe/image/framebuffer.hpp>
-#include <rasterpipe/scene/texture.hpp>
 
 namespace rasterpipe {
 
@@ -48,9 +49,9 @@ public:
     // Throws InputError naming the file when the format is unknown or the write fails.
     virtual void writeSrgb8Image(const std::filesystem::path& path, const Srgb8Image& image) const = 0;
 
-    // Decodes PNG/JPEG/BMP/GIF/WebP bytes into a texture level, sRGB-decoded when `srgb`
+    // Decodes PNG/JPEG/BMP/GIF/WebP bytes into channel values as stored
     // (oiio/oiio_image_decoder.hpp). Throws std::runtime_error saying why it cannot.
-    virtual TextureLevel decodeImageBytes(const unsigned char* bytes, std::size_t size, bool srgb) const = 0;
+    virtual DecodedImage decodeImageBytes(const unsigned char* bytes, std::size_t size) const = 0;
 
     // `rasterpipe compare` once its command line is parsed (compare/compare_request.hpp):
     // prints its report on standard output. Throws InputError for trouble with one image pair.
