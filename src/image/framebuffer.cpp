@@ -33,7 +33,8 @@ bool Framebuffer::identicalTo(const Framebuffer& other) const {
 }
 
 LinearImage Framebuffer::resolve() const {
-    LinearImage image{width_, height_, std::vector<Vec4f>(static_cast<std::size_t>(width_) * height_)};
+    LinearImage image{width_, height_, {}};
+    image.pixels.resize(static_cast<std::size_t>(width_) * height_);
     parallelForRange(static_cast<std::size_t>(height_), kRowsPerTask, [&](std::size_t firstRow, std::size_t endRow) {
     for (int y = static_cast<int>(firstRow); y < static_cast<int>(endRow); ++y) {
         for (int x = 0; x < width_; ++x) {

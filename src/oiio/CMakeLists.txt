@@ -1,6 +1,6 @@
 # The OpenImageIO module (include/rasterpipe/oiio/oiio_module.hpp): every use of OpenImageIO
 # outside the unit tests goes through it, so that the `rasterpipe` executable does not link
-# OpenImageIO and its ~255 shared libraries (docs/performance.md, "Start-up").
+# OpenImageIO and its ~250 shared libraries (docs/performance.md, "Start-up").
 
 # The loader: finds librasterpipe_oiio.so and dlopens it on first use. No OpenImageIO here.
 include(GNUInstallDirs)

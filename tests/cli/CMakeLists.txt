@@ -3,7 +3,7 @@ add_test(NAME cli.render_bad_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_bad_input.sh $<TARGET_FILE:rasterpipe>)
 set_tests_properties(cli.render_bad_input PROPERTIES LABELS cli)
 
-# Start-up (docs/performance.md): which commands load OpenImageIO, and the executable
+# Start-up (docs/performance.md, "Start-up"): which commands load OpenImageIO, and the executable
 # without its OpenImageIO module (and installed, with it).
 add_test(NAME cli.startup_libraries
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/startup_libraries.sh $<TARGET_FILE:rasterpipe> ${PROJECT_SOURCE_DIR})

@@ -8,14 +8,7 @@ set -u
 rasterpipe=$1
 source_dir=$2
 build_dir=$3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-
-fail() {
-  failures=$((failures + 1))
-  echo "FAIL $1"
-}
+source "$(dirname "$0")/oiio_module_support.sh"
 
 # expect EXIT_CODE MESSAGE_FRAGMENT NAME COMMAND...
 expect() {
@@ -49,10 +42,7 @@ expect 4 "neither $work/alone/bin/librasterpipe_oiio.so nor" compare-missing-nam
   "$alone" compare "$work/cube.png" "$work/cube.png"
 # PNG textures are decoded by libpng; a BMP texture needs OpenImageIO.
 expect 0 "wrote" png-textured-gltf "$alone" render "$source_dir/scenes/gltf/sampler_wrap.gltf" -o "$work/png-textured.png"
-mkdir -p "$work/bmp"
-cp "$source_dir/scenes/gltf/external_files.bin" "$work/bmp/"
-sed 's/external_checker\.png/external_checker.bmp/' "$source_dir/scenes/gltf/external_files.gltf" > "$work/bmp/scene.gltf"
-oiiotool "$source_dir/scenes/gltf/external_checker.png" -o "$work/bmp/external_checker.bmp"
+make_bmp_textured_scene "$source_dir" "$work/bmp"
 expect 4 "which rasterpipe needs to decode the scene's images that are not PNGs" bmp-textured-gltf-missing \
   "$alone" render "$work/bmp/scene.gltf" -o "$work/textured.png"
 [ ! -e "$work/textured.png" ] || fail "bmp-textured-gltf-missing: an output file was written"
@@ -73,7 +63,4 @@ else
   fail "cmake --install: $(cat "$work/install.log")"
 fi
 
-if [ $failures -ne 0 ]; then
-  echo "$failures case(s) failed"
-  exit 1
-fi
+finish

@@ -8,9 +8,7 @@
 set -u
 rasterpipe=$1
 source_dir=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
+source "$(dirname "$0")/oiio_module_support.sh"
 
 # loads_oiio EXPECTED(yes|no) NAME ARGS...: runs `rasterpipe ARGS`, which must succeed.
 loads_oiio() {
@@ -23,14 +21,11 @@ loads_oiio() {
   local actual=no
   if grep -q 'calling init: .*libOpenImageIO' <<< "$log"; then actual=yes; fi
   if [ $rc -ne 0 ]; then
-    failures=$((failures + 1))
-    echo "FAIL $name: exit code $rc: $(cat "$work/stderr")"
+    fail "$name: exit code $rc: $(cat "$work/stderr")"
   elif ! grep -q 'calling init: .*libstdc++' <<< "$log"; then
-    failures=$((failures + 1))
-    echo "FAIL $name: LD_DEBUG=libs logged nothing, so this test sees nothing"
+    fail "$name: LD_DEBUG=libs logged nothing, so this test sees nothing"
   elif [ "$actual" != "$expected" ]; then
-    failures=$((failures + 1))
-    echo "FAIL $name: loads OpenImageIO: $actual (expected $expected)"
+    fail "$name: loads OpenImageIO: $actual (expected $expected)"
     grep -o 'calling init: .*' <<< "$log" | head -5 | sed 's/^/  /'
   else
     echo "ok   $name: loads OpenImageIO: $actual ($(grep -c 'calling init:' <<< "$log") libraries initialised)"
@@ -50,18 +45,8 @@ loads_oiio no render-png-textured-gltf render "$source_dir/scenes/gltf/sampler_w
 loads_oiio no render-png-file-textured-gltf render "$source_dir/scenes/gltf/external_files.gltf" -o "$work/png-texture.png"
 # The paths that need OpenImageIO load it, through the module.
 loads_oiio yes compare compare "$work/cube.png" "$work/cube.png"
-# external_files.gltf with its PNG texture converted to BMP (lossless, the same 8-bit values).
-mkdir -p "$work/bmp"
-cp "$source_dir/scenes/gltf/external_files.bin" "$work/bmp/"
-sed 's/external_checker\.png/external_checker.bmp/' "$source_dir/scenes/gltf/external_files.gltf" > "$work/bmp/scene.gltf"
-oiiotool "$source_dir/scenes/gltf/external_checker.png" -o "$work/bmp/external_checker.bmp"
+make_bmp_textured_scene "$source_dir" "$work/bmp"
 loads_oiio yes render-bmp-textured-gltf render "$work/bmp/scene.gltf" -o "$work/bmp-texture.png"
-if ! cmp -s "$work/png-texture.png" "$work/bmp-texture.png"; then
-  failures=$((failures + 1))
-  echo "FAIL the BMP-textured render differs from the PNG-textured one"
-fi
+cmp -s "$work/png-texture.png" "$work/bmp-texture.png" || fail "the BMP-textured render differs from the PNG-textured one"
 
-if [ $failures -ne 0 ]; then
-  echo "$failures case(s) failed"
-  exit 1
-fi
+finish

@@ -1,5 +1,6 @@
-# Images: the libpng PNG writer and reader against OpenImageIO's, and the format dispatch.
+# Images: the libpng PNG writer and reader against OpenImageIO's, the format dispatch, the
+# huge-page allocator of the framebuffer.
 # Links the OpenImageIO module's code directly (reading back, the OpenImageIO writer).
 rasterpipe_add_unit_test(image_tests
-  SOURCES test_png_writer.cpp test_png_reader.cpp
+  SOURCES test_png_writer.cpp test_png_reader.cpp test_huge_page_allocator.cpp
   LIBS rasterpipe_image rasterpipe_oiio rasterpipe_oiio_module_code OpenImageIO::OpenImageIO PNG::PNG)

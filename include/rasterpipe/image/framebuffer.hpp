@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <rasterpipe/image/huge_page_allocator.hpp>
 #include <rasterpipe/math/vec.hpp>
 
 namespace rasterpipe {
@@ -17,7 +18,7 @@ namespace rasterpipe {
 struct LinearImage {
     int width = 0;
     int height = 0;
-    std::vector<Vec4f> pixels;
+    std::vector<Vec4f, HugePageAllocator<Vec4f>> pixels;  // huge pages, as the framebuffer's
 
     const Vec4f& at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
 };
@@ -60,8 +61,9 @@ private:
         return (static_cast<std::size_t>(y) * width_ + x) * samples_ + sample;
     }
     int width_, height_, samples_;
-    std::vector<Vec4f> color_;
-    std::vector<float> depth_;
+    // Huge pages: first touching these is most of a small render's cost (huge_page_allocator.hpp).
+    std::vector<Vec4f, HugePageAllocator<Vec4f>> color_;
+    std::vector<float, HugePageAllocator<float>> depth_;
 };
 
 // Linear → 8-bit sRGB with the exact transfer function. RGB only when `withAlpha` is false.

@@ -3,7 +3,7 @@
 // bit depth, palette and tRNS transparency expanded to RGB(A), interlaced or not, as
 // OpenImageIO's PNG reader does with png_set_expand. tests/image/test_png_reader.cpp checks
 // the two give bit-identical floats. Without it every scene with a PNG texture would load
-// OpenImageIO's ~255 libraries (oiio/oiio_module.hpp).
+// OpenImageIO's ~250 libraries (oiio/oiio_module.hpp).
 //
 // Not here: other formats (oiio/oiio_image_decoder.hpp), gamma or colour-profile chunks
 // (ignored, as OpenImageIO ignores them when reading pixels), sRGB decoding (src/gltf).

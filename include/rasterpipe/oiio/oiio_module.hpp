@@ -2,7 +2,7 @@
 // interface, in a shared module (librasterpipe_oiio.so) that the `rasterpipe` executable
 // loads with dlopen(3) the first time it needs it.
 //
-// Why: Debian 12's OpenImageIO pulls in OpenCV, GDAL, DCMTK, libheif … — 255 shared
+// Why: Debian 12's OpenImageIO pulls in OpenCV, GDAL, DCMTK, FFmpeg, OpenVDB, HDF5 … — ~250 shared
 // libraries whose mapping, relocation and symbol lookup cost ~0.5 s before main() in every
 // process that links it (docs/performance.md, "Start-up"). Most commands never touch an
 // image file through it: `--version`, `orient`, `render` to a PNG (written by libpng,
