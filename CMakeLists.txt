@@ -65,6 +65,11 @@ if(RASTERPIPE_BUILD_FUZZERS)
 endif()
 
 add_subdirectory(src)
+# OpenGL ES on Mesa's llvmpipe: the outside reference of the differential tests and of the
+# benchmark comparator (built only when EGL and GLES are found).
+if(RASTERPIPE_BUILD_TESTS OR RASTERPIPE_BUILD_BENCHMARKS)
+  add_subdirectory(gl_reference)
+endif()
 
 if(RASTERPIPE_BUILD_TESTS)
   enable_testing()

@@ -48,6 +48,11 @@ def png_bytes(width, height, rgba):
             chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
 
 
+def checker(n, cell, a, b_):
+    """An n×n checkerboard of cell×cell squares, colours a and b_ (RGBA bytes), a at the top left."""
+    return [a if ((x // cell) + (y // cell)) % 2 == 0 else b_ for y in range(n) for x in range(n)]
+
+
 class Builder:
     def __init__(self):
         self.data = bytearray()

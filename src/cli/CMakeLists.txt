@@ -1,6 +1,12 @@
+# What the tool shares with the llvmpipe comparator (bench/llvmpipe_bench.cpp): option parsing
+# and the benchmark frame loop with its one-line report.
+add_library(rasterpipe_cli_support STATIC arguments.cpp frame_timing.cpp)
+target_include_directories(rasterpipe_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rasterpipe_cli_support PUBLIC rasterpipe_scene rasterpipe_pipeline rasterpipe_io
+  PRIVATE rasterpipe_warnings)
+
 add_executable(rasterpipe
   main.cpp
-  arguments.cpp
   command_render.cpp
   command_orient.cpp
   command_compare.cpp
@@ -11,6 +17,6 @@ add_executable(rasterpipe
 target_link_libraries(rasterpipe PRIVATE
   rasterpipe_scene rasterpipe_pipeline rasterpipe_image rasterpipe_io
   rasterpipe_orientation rasterpipe_parallel rasterpipe_compare rasterpipe_gltf rasterpipe_debug
-  rasterpipe_warnings)
+  rasterpipe_cli_support rasterpipe_warnings)
 target_link_libraries(rasterpipe PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(rasterpipe PRIVATE RASTERPIPE_VERSION="${PROJECT_VERSION}")

@@ -1,14 +1,147 @@
-// `rasterpipe bench SCENE ...`: not written yet (see issue: speed).
+// `rasterpipe bench SCENE [options]`: load a scene once, render it N times with one back end
+// object, and print the frame times on one line that scripts parse (bench/compare-with-llvmpipe,
+// docs/performance.md).
+//
+// Implements: the options, and what one frame is: one renderScene call, vertex stages to the
+// last shaded fragment, its framebuffer's allocation and clear included (the loop and the
+// line are frame_timing.hpp's, shared with the llvmpipe comparator).
+// Does not implement: per-stage times (--stats), resolving, encoding or writing the image
+// (nothing leaves the process but the line), or asserting anything about the times.
+#include <chrono>
+#include <cstdint>
 #include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
 
+#include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/parallel/thread_limit.hpp>
+#include <rasterpipe/pipeline/render.hpp>
+#include <rasterpipe/raster/backend_factory.hpp>
+#include <rasterpipe/raster/sample_pattern.hpp>
+#include <rasterpipe/scene/scene_file.hpp>
+
+#include "arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "frame_timing.hpp"
 
 namespace rasterpipe::cli {
 
-int runBench(const Arguments&) {
-    std::cerr << "rasterpipe bench: not implemented yet\n";
-    return kExitInternalError;
+namespace {
+
+constexpr const char* kBenchUsage = R"(usage: rasterpipe bench SCENE [options]
+
+Loads SCENE (JSON, .gltf or .glb) once, renders one warm-up frame, then renders it N more
+times and prints one line (keys in this order, space separated):
+
+  frames=N ms_per_frame_median=X ms_per_frame_min=Y triangles=T pixels=WxH threads=T
+  backend=B load_ms=L
+
+A frame is one call of the whole pipeline, vertex stages to the last fragment, allocating
+and clearing the framebuffer included; resolving, encoding and writing the image are not part
+of it (nothing is written). triangles counts the triangles submitted per frame, threads the threads actually
+allowed, load_ms the time to load the scene file (decoding textures and building mipmaps
+included).
+
+options:
+  --width W, --height H    image size in pixels (1..16384), as for render (default: the scene's)
+  --samples N              samples per pixel: 1, 2, 4, 8 or 16 (default: the scene's)
+  --frames N               frames timed after the warm-up frame (default 10)
+  --backend tiled|reference
+                           the rasterizer, as for render (default tiled)
+  --threads N              use at most N threads (default: every core)
+  --scene N                glTF: bench scene N instead of the default scene
+  --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
+
+exit codes: 0 measured, 2 bad input, 3 internal error
+)";
+
+constexpr int kDefaultFrames = 10;
+
+struct BenchOptions {
+    std::string scenePath;
+    ImageSizeOverride size;
+    int frames = kDefaultFrames;
+    RasterBackendKind backend = kDefaultRasterBackend;
+    int threads = 0;  // every core
+    GltfLoadOptions gltf;
+};
+
+BenchOptions parseBenchArguments(const Arguments& args) {
+    BenchOptions o;
+    ArgumentCursor cursor(args);
+    while (!cursor.done()) {
+        std::string word = cursor.next();
+        if (word == "--width") {
+            o.size.width = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
+        } else if (word == "--height") {
+            o.size.height = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
+        } else if (word == "--samples") {
+            o.size.samples = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+            if (!isSupportedSampleCount(*o.size.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
+        } else if (word == "--frames") {
+            o.frames = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+        } else if (word == "--backend") {
+            o.backend = ArgumentCursor::parseRasterBackend(word, cursor.valueFor(word));
+        } else if (word == "--threads") {
+            o.threads = ArgumentCursor::parseThreadCount(word, cursor.valueFor(word));
+        } else if (word == "--scene") {
+            std::string text = cursor.valueFor(word);
+            o.gltf.sceneIndex = text == "0" ? 0 : ArgumentCursor::parsePositiveInt(word, text);
+        } else if (word == "--camera") {
+            o.gltf.camera = cursor.valueFor(word);
+        } else if (!word.empty() && word[0] == '-') {
+            throw InputError("", word, "unknown option (see 'rasterpipe bench --help')");
+        } else if (o.scenePath.empty()) {
+            o.scenePath = word;
+        } else {
+            throw InputError("", word, "unexpected argument: only one scene can be measured at a time");
+        }
+    }
+    if (o.scenePath.empty()) throw InputError("", "", "no scene given (see 'rasterpipe bench --help')");
+    return o;
+}
+
+}  // namespace
+
+int runBench(const Arguments& args) {
+    if (wantsHelp(args)) {
+        std::cout << kBenchUsage;
+        return kExitSuccess;
+    }
+    BenchOptions o = parseBenchArguments(args);
+
+    auto loadStart = std::chrono::steady_clock::now();
+    Scene scene = loadSceneFile(o.scenePath, o.gltf, o.size);
+    double loadMs = millisecondsSince(loadStart);
+    for (const std::string& warning : scene.warnings) std::cerr << "rasterpipe bench: warning: " << warning << "\n";
+
+    ThreadLimit threadLimit(o.threads);
+    // One back end for every frame, as an application keeps its renderer between frames.
+    std::unique_ptr<RasterBackend> backend = makeRasterBackend(o.backend);
+    RenderOptions renderOptions;
+    renderOptions.backend = backend.get();
+
+    std::uint64_t triangles = 0;
+    bool first = true;
+    BenchReport report;
+    report.frameMs = timeFrames(o.frames, [&] {
+        RenderResult result = renderScene(scene, renderOptions);
+        // Every frame draws the same scene: a different count would mean that the loop
+        // measures something other than it says.
+        if (first) triangles = result.counts.trianglesSubmitted;
+        else if (result.counts.trianglesSubmitted != triangles) throw std::logic_error("frames submitted different triangle counts");
+        first = false;
+    });
+    report.triangles = triangles;
+    report.width = scene.width;
+    report.height = scene.height;
+    report.threads = threadLimit.threads();
+    report.backend = rasterBackendName(o.backend);
+    report.loadMs = loadMs;
+    std::cout << formatBenchReport(report);
+    return kExitSuccess;
 }
 
 }  // namespace rasterpipe::cli

@@ -130,16 +130,8 @@ int runRender(const Arguments& args) {
     if (!hasExtension(outputPath, {".png"})) throw InputError(o.outputPath, "", "the output must be a .png file");
 
     auto start = std::chrono::steady_clock::now();
-    Scene scene = loadSceneFile(scenePath, o.gltf);
+    Scene scene = loadSceneFile(scenePath, o.gltf, {o.width, o.height, o.samples});
     for (const std::string& warning : scene.warnings) std::cerr << "rasterpipe render: warning: " << warning << "\n";
-    if (o.width && !o.height) {
-        o.height = std::max(1, static_cast<int>(std::lround(static_cast<double>(*o.width) * scene.height / scene.width)));
-    } else if (o.height && !o.width) {
-        o.width = std::max(1, static_cast<int>(std::lround(static_cast<double>(*o.height) * scene.width / scene.height)));
-    }
-    if (o.width) scene.width = std::min(*o.width, kMaxImageDimension);
-    if (o.height) scene.height = std::min(*o.height, kMaxImageDimension);
-    if (o.samples) scene.samples = *o.samples;
     if (o.background) scene.background = srgbToLinear(*o.background);
 
     ThreadLimit threadLimit(o.backend.threads);

@@ -118,16 +118,8 @@ int runTrace(const Arguments& args) {
             throw InputError(*o.output, "", "the output directory does not exist");
         }
     }
-    Scene scene = loadSceneFile(o.scenePath, o.gltf);
     // The same size rules as `rasterpipe render`, so a trace describes the same image.
-    if (o.width && !o.height) {
-        o.height = std::max(1, static_cast<int>(std::lround(static_cast<double>(*o.width) * scene.height / scene.width)));
-    } else if (o.height && !o.width) {
-        o.width = std::max(1, static_cast<int>(std::lround(static_cast<double>(*o.height) * scene.width / scene.height)));
-    }
-    if (o.width) scene.width = *o.width;
-    if (o.height) scene.height = *o.height;
-    if (o.samples) scene.samples = *o.samples;
+    Scene scene = loadSceneFile(o.scenePath, o.gltf, {o.width, o.height, o.samples});
 
     debug::TraceRequest request;
     if (o.pixel) {

@@ -1,9 +1,12 @@
 #include <rasterpipe/scene/scene_file.hpp>
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <string>
 
 #include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/raster/fixed_point.hpp>
 #include <rasterpipe/scene/json_scene.hpp>
 
 namespace rasterpipe {
@@ -23,6 +26,20 @@ Scene loadSceneFile(const std::filesystem::path& path, const GltfLoadOptions& gl
         return loadJsonScene(path);
     }
     throw InputError(path.string(), "", "unknown scene type: expected .json, .gltf or .glb");
+}
+
+Scene loadSceneFile(const std::filesystem::path& path, const GltfLoadOptions& gltf, const ImageSizeOverride& size) {
+    Scene scene = loadSceneFile(path, gltf);
+    std::optional<int> width = size.width, height = size.height;
+    if (width && !height) {
+        height = std::max(1, static_cast<int>(std::lround(static_cast<double>(*width) * scene.height / scene.width)));
+    } else if (height && !width) {
+        width = std::max(1, static_cast<int>(std::lround(static_cast<double>(*height) * scene.width / scene.height)));
+    }
+    if (width) scene.width = std::min(*width, kMaxImageDimension);
+    if (height) scene.height = std::min(*height, kMaxImageDimension);
+    if (size.samples) scene.samples = *size.samples;
+    return scene;
 }
 
 }  // namespace rasterpipe

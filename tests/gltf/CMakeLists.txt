@@ -50,19 +50,16 @@ rasterpipe_add_golden_test(NAME json_handedness_left SCENE scenes/json/handednes
 rasterpipe_add_golden_test(NAME gltf_large_world_float SCENE scenes/gltf/large_world_far.gltf
   RENDER_ARGS ${gltf_small} --precision float)
 
-# The differential test against Mesa's llvmpipe (tests/gltf/gl_reference/): built when the
-# EGL and OpenGL ES 3 development files are found (Debian: libegl-dev, libgles-dev, with
-# Mesa's libegl-mesa0 and libgl1-mesa-dri at run time); otherwise one test says it is skipped.
+# The differential test against Mesa's llvmpipe (tests/gltf/gl_reference/, drawing with the
+# top-level gl_reference/ library): built when the EGL and OpenGL ES 3 development files are
+# found (Debian: libegl-dev, libgles-dev, with Mesa's libegl-mesa0 and libgl1-mesa-dri at run
+# time); otherwise one test says it is skipped.
 # Each entry: name; scene file; camera (or empty). Every entry renders exactly as
 # `rasterpipe render --samples 1` does by default (the llvmpipe texture LOD rule). Measured at 160×120 (docs/scene-format.md, "Agreement with OpenGL"): 100 % for
 # every entry; with `--texture-lod pixel`, the specification's per-pixel formula, mipmapped
 # minification parts (perspective_floor 92.5 %, minification 94.3 %), which is why it is not
 # the default. Lit scenes (hierarchy, lights, large_world_*) are not in the list:
 # gl_reference draws every material unlit.
-find_package(PkgConfig QUIET)
-if(PkgConfig_FOUND)
-  pkg_check_modules(RASTERPIPE_GLES QUIET IMPORTED_TARGET egl glesv2)
-endif()
 set(gltf_differential_scenes
   "unlit;unlit.gltf;"
   "primitive_modes;primitive_modes.gltf;"
@@ -77,9 +74,9 @@ set(gltf_differential_scenes
   "camera_infinite;cameras.gltf;infinite"
   "perspective_floor;perspective_floor.gltf;"
   "minification;minification.gltf;")
-if(RASTERPIPE_GLES_FOUND)
+if(TARGET rasterpipe_gl_reference)
   add_executable(gl_reference gl_reference/gl_reference.cpp)
-  target_link_libraries(gl_reference PRIVATE rasterpipe_gltf rasterpipe_image PkgConfig::RASTERPIPE_GLES rasterpipe_warnings)
+  target_link_libraries(gl_reference PRIVATE rasterpipe_gl_reference rasterpipe_gltf rasterpipe_image rasterpipe_warnings)
   file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/llvmpipe)
   set(index 0)
   list(LENGTH gltf_differential_scenes n)
