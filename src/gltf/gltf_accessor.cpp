@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include <tiny_gltf.h>
 
@@ -119,8 +120,18 @@ int componentsOfType(int type) {
     }
 }
 
-AccessorValues readAccessor(const tinygltf::Model& model, int index, const std::string& file,
-                            const std::string& usedBy) {
+namespace {
+
+bool isUnsignedIntegerType(int componentType) {
+    return componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
+           componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+}
+
+// readAccessor and readIndexAccessor: the same checks, one storage type each. Value is double
+// or, for index accessors only (checked below), std::uint32_t.
+template <class Value>
+BasicAccessorValues<Value> readAccessorAs(const tinygltf::Model& model, int index, const std::string& file,
+                                          const std::string& usedBy) {
     if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
         throw InputError(file, usedBy, "accessor " + std::to_string(index) + " does not exist (the file has " +
                                            std::to_string(model.accessors.size()) + ")");
@@ -128,7 +139,7 @@ AccessorValues readAccessor(const tinygltf::Model& model, int index, const std::
     const tinygltf::Accessor& a = model.accessors[static_cast<std::size_t>(index)];
     // The place names the user of the accessor too: "meshes[0].primitives[0].attributes.POSITION: accessors[3]".
     const std::string place = usedBy + ": accessors[" + std::to_string(index) + "]";
-    AccessorValues out;
+    BasicAccessorValues<Value> out;
     out.components = componentsOfType(a.type);
     out.componentType = a.componentType;
     if (out.components == 0) throw InputError(file, place, "matrix accessors are not supported here");
@@ -144,8 +155,13 @@ AccessorValues readAccessor(const tinygltf::Model& model, int index, const std::
                                           std::to_string(kMaxAccessorElements) + " elements)");
     }
     out.count = a.count;
+    if constexpr (std::is_integral_v<Value>) {
+        if (out.components != 1 || !isUnsignedIntegerType(a.componentType)) {
+            throw InputError(file, usedBy, "indices must be SCALAR UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
+        }
+    }
     const std::size_t elementSize = static_cast<std::size_t>(size) * static_cast<std::size_t>(out.components);
-    out.values.assign(out.count * static_cast<std::size_t>(out.components), 0.0);
+    const std::size_t valueCount = out.count * static_cast<std::size_t>(out.components);
 
     if (a.bufferView >= 0) {
         ViewBytes view = checkedView(model, a.bufferView, file, place);
@@ -159,13 +175,17 @@ AccessorValues readAccessor(const tinygltf::Model& model, int index, const std::
                                               " is not a multiple of the component size (§3.6.2.4)");
         }
         checkRange(view, a.byteOffset, stride, elementSize, out.count, file, place);
+        // Appended rather than written over a zero-filled vector: for the 1 M-triangle sphere
+        // the zero fill was a tenth of the load time (docs/performance.md).
+        out.values.reserve(valueCount);
         for (std::size_t i = 0; i < out.count; ++i) {
             const unsigned char* element = view.data + a.byteOffset + i * stride;
             for (int c = 0; c < out.components; ++c)
-                out.values[i * out.components + c] = decodeComponent(element + c * size, a.componentType, a.normalized);
+                out.values.push_back(static_cast<Value>(decodeComponent(element + c * size, a.componentType, a.normalized)));
         }
-    } else if (!a.sparse.isSparse) {
+    } else {
         // §3.6.2.3: without a buffer view the accessor is all zeros (useful only with sparse).
+        out.values.assign(valueCount, Value{0});
     }
 
     if (a.sparse.isSparse) {
@@ -204,7 +224,8 @@ AccessorValues readAccessor(const tinygltf::Model& model, int index, const std::
             const std::size_t element = static_cast<std::size_t>(target);
             const unsigned char* source = valueView.data + valueOffset + k * elementSize;
             for (int c = 0; c < out.components; ++c)
-                out.values[element * out.components + c] = decodeComponent(source + c * size, a.componentType, a.normalized);
+                out.values[element * out.components + c] =
+                    static_cast<Value>(decodeComponent(source + c * size, a.componentType, a.normalized));
         }
     }
 
@@ -217,6 +238,17 @@ AccessorValues readAccessor(const tinygltf::Model& model, int index, const std::
         }
     }
     return out;
+}
+
+}  // namespace
+
+AccessorValues readAccessor(const tinygltf::Model& model, int index, const std::string& file, const std::string& usedBy) {
+    return readAccessorAs<double>(model, index, file, usedBy);
+}
+
+IndexAccessorValues readIndexAccessor(const tinygltf::Model& model, int index, const std::string& file,
+                                      const std::string& usedBy) {
+    return readAccessorAs<std::uint32_t>(model, index, file, usedBy);
 }
 
 }  // namespace rasterpipe::gltf

@@ -1,5 +1,7 @@
 // Reading glTF 2.0 accessors (§3.6.2 "Accessors", §3.6.2.3 "Sparse accessors",
-// §3.11 "normalized" integer mapping) into doubles, with every bound checked first.
+// §3.11 "normalized" integer mapping) into doubles, and index accessors into 32-bit unsigned
+// integers (a third of the memory of doubles: a 1 M-triangle mesh has 3 M indices), with
+// every bound checked first.
 //
 // Implements: all seven component types (BYTE … FLOAT, the spec's six plus nothing else),
 // normalized integers, interleaved buffer views (byteStride), accessors without a buffer view
@@ -10,6 +12,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,19 +26,28 @@ namespace rasterpipe::gltf {
 // it bounds what an accessor without a buffer view (all zeros) can make us allocate.
 inline constexpr std::size_t kMaxAccessorElements = std::size_t{1} << 26;
 
-struct AccessorValues {
+template <class Value>
+struct BasicAccessorValues {
     int components = 1;             // 1 (SCALAR) … 4 (VEC4)
     std::size_t count = 0;          // elements
     int componentType = 0;          // TINYGLTF_COMPONENT_TYPE_*
-    std::vector<double> values;     // count × components, normalized where the accessor says so
+    std::vector<Value> values;      // count × components, normalized where the accessor says so
 
-    double at(std::size_t element, int component) const { return values[element * components + component]; }
+    Value at(std::size_t element, int component) const { return values[element * components + component]; }
 };
+using AccessorValues = BasicAccessorValues<double>;
+using IndexAccessorValues = BasicAccessorValues<std::uint32_t>;
 
 // Reads accessors[index]. `file` and `usedBy` (e.g. "meshes[2].primitives[0].attributes.POSITION")
 // name the place in InputError messages. Throws InputError for anything out of range.
 AccessorValues readAccessor(const tinygltf::Model& model, int index, const std::string& file,
                             const std::string& usedBy);
+
+// The same for a primitive's indices (§3.7.2.1): throws InputError, naming `usedBy`, unless
+// the accessor is SCALAR UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT, whose values 32-bit
+// unsigned integers hold exactly.
+IndexAccessorValues readIndexAccessor(const tinygltf::Model& model, int index, const std::string& file,
+                                      const std::string& usedBy);
 
 // The number of components of a TINYGLTF_TYPE_* (1 … 4; 0 for matrices and unknown types).
 int componentsOfType(int type);

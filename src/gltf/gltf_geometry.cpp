@@ -1,5 +1,7 @@
 #include "gltf_geometry.hpp"
 
+#include <utility>
+
 #include <tiny_gltf.h>
 
 #include <rasterpipe/io/input_error.hpp>
@@ -70,22 +72,15 @@ std::shared_ptr<ObjectSpaceMesh> readPrimitive(const tinygltf::Model& model, con
     std::vector<std::uint32_t> sequence;
     if (primitive.indices >= 0) {
         const std::string indexPlace = place + ".indices";
-        AccessorValues indices = readAccessor(model, primitive.indices, file, indexPlace);
-        if (indices.components != 1 ||
-            (indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
-             indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-             indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
-            throw InputError(file, indexPlace, "indices must be SCALAR UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
-        }
-        sequence.reserve(indices.count);
+        IndexAccessorValues indices = readIndexAccessor(model, primitive.indices, file, indexPlace);
         for (std::size_t i = 0; i < indices.count; ++i) {
-            double v = indices.values[i];
-            if (v >= static_cast<double>(n)) {
-                throw InputError(file, indexPlace, "index " + std::to_string(static_cast<unsigned long long>(v)) + " (element " +
-                                                       std::to_string(i) + ") is beyond the vertex count " + std::to_string(n));
+            std::uint32_t v = indices.values[i];
+            if (v >= n) {
+                throw InputError(file, indexPlace, "index " + std::to_string(v) + " (element " + std::to_string(i) +
+                                                       ") is beyond the vertex count " + std::to_string(n));
             }
-            sequence.push_back(static_cast<std::uint32_t>(v));
         }
+        sequence = std::move(indices.values);
     } else {
         sequence.resize(n);
         for (std::size_t i = 0; i < n; ++i) sequence[i] = static_cast<std::uint32_t>(i);
@@ -101,12 +96,12 @@ std::shared_ptr<ObjectSpaceMesh> readPrimitive(const tinygltf::Model& model, con
     switch (mode) {
         case TINYGLTF_MODE_POINTS:
             mesh->topology = Topology::Points;
-            out = sequence;
+            out = std::move(sequence);
             break;
         case TINYGLTF_MODE_LINE:
             mesh->topology = Topology::Lines;
             requireMultiple(2, "LINES");
-            out = sequence;
+            out = std::move(sequence);
             break;
         case TINYGLTF_MODE_LINE_STRIP:
         case TINYGLTF_MODE_LINE_LOOP:
@@ -122,7 +117,7 @@ std::shared_ptr<ObjectSpaceMesh> readPrimitive(const tinygltf::Model& model, con
             break;
         case TINYGLTF_MODE_TRIANGLES:
             requireMultiple(3, "TRIANGLES");
-            out = sequence;
+            out = std::move(sequence);
             break;
         case TINYGLTF_MODE_TRIANGLE_STRIP:
             // §3.7.2.1: p_i = {v_i, v_{i+(1+i%2)}, v_{i+(2−i%2)}}, which keeps every
