@@ -25,7 +25,6 @@
 
 #include <rasterpipe/image/png_output.hpp>
 #include <rasterpipe/io/input_error.hpp>
-#include <rasterpipe/raster/sample_pattern.hpp>
 #include <rasterpipe/scene/scene_file.hpp>
 
 #include "arguments.hpp"
@@ -61,16 +60,10 @@ options:
 exit codes: 0 measured, 2 bad input, 3 no llvmpipe (or an OpenGL ES error)
 )";
 
-constexpr int kDefaultFrames = 10;
-
 struct Options {
-    std::string scenePath;
+    cli::BenchArguments bench;
     std::optional<std::string> outputPath;
-    ImageSizeOverride size;
-    int frames = kDefaultFrames;
-    std::optional<int> threads;
     gl_reference::ColorFormat format = gl_reference::ColorFormat::Rgba8;
-    GltfLoadOptions gltf;
 };
 
 Options parseArguments(const std::vector<std::string>& args) {
@@ -78,18 +71,8 @@ Options parseArguments(const std::vector<std::string>& args) {
     ArgumentCursor cursor(args);
     while (!cursor.done()) {
         std::string word = cursor.next();
-        if (word == "--width") {
-            o.size.width = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
-        } else if (word == "--height") {
-            o.size.height = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
-        } else if (word == "--samples") {
-            o.size.samples = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
-            if (!isSupportedSampleCount(*o.size.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
-        } else if (word == "--frames") {
-            o.frames = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
-        } else if (word == "--threads") {
-            o.threads = ArgumentCursor::parseThreadCount(word, cursor.valueFor(word));
-        } else if (word == "--color-format") {
+        if (cli::takeBenchArgument(cursor, word, o.bench)) continue;
+        if (word == "--color-format") {
             std::string text = cursor.valueFor(word);
             if (text == "srgb8") o.format = gl_reference::ColorFormat::Srgb8;
             else if (text == "rgba8") o.format = gl_reference::ColorFormat::Rgba8;
@@ -97,20 +80,11 @@ Options parseArguments(const std::vector<std::string>& args) {
             else throw InputError("", word, "expected srgb8, rgba8 or float, got '" + text + "'");
         } else if (word == "-o" || word == "--output") {
             o.outputPath = cursor.valueFor(word);
-        } else if (word == "--scene") {
-            std::string text = cursor.valueFor(word);
-            o.gltf.sceneIndex = text == "0" ? 0 : ArgumentCursor::parsePositiveInt(word, text);
-        } else if (word == "--camera") {
-            o.gltf.camera = cursor.valueFor(word);
-        } else if (!word.empty() && word[0] == '-') {
-            throw InputError("", word, "unknown option (see 'llvmpipe_bench --help')");
-        } else if (o.scenePath.empty()) {
-            o.scenePath = word;
         } else {
-            throw InputError("", word, "unexpected argument: only one scene can be measured at a time");
+            throw InputError("", word, "unknown option (see 'llvmpipe_bench --help')");
         }
     }
-    if (o.scenePath.empty()) throw InputError("", "", "no scene given (see 'llvmpipe_bench --help')");
+    if (o.bench.scene.path.empty()) throw InputError("", "", "no scene given (see 'llvmpipe_bench --help')");
     return o;
 }
 
@@ -120,19 +94,20 @@ int run(const std::vector<std::string>& args) {
         return 0;
     }
     Options o = parseArguments(args);
-    if (o.outputPath && o.size.samples.value_or(1) != 1) {
+    const cli::SceneArguments& s = o.bench.scene;
+    if (o.outputPath && s.size.samples.value_or(1) != 1) {
         throw InputError("", "--output", "only a single-sampled frame can be written");
     }
     auto loadStart = std::chrono::steady_clock::now();
-    Scene scene = loadSceneFile(o.scenePath, o.gltf, o.size);
+    Scene scene = loadSceneFile(s.path, s.gltf, s.size);
     double loadMs = cli::millisecondsSince(loadStart);
 
-    gl_reference::GlesContext context(o.threads);
+    gl_reference::GlesContext context(o.bench.threads);
     std::cerr << "llvmpipe_bench: GL_RENDERER = " << context.renderer() << "\n";
     gl_reference::SceneRenderer renderer(scene, scene.width, scene.height, o.format, scene.samples);
 
     cli::BenchReport report;
-    report.frameMs = cli::timeFrames(o.frames, [&] {
+    report.frameMs = cli::timeFrames(o.bench.frames, [&] {
         renderer.drawFrame();
         glFinish();
     });
@@ -140,7 +115,7 @@ int run(const std::vector<std::string>& args) {
     report.width = scene.width;
     report.height = scene.height;
     const char* environment = std::getenv("LP_NUM_THREADS");
-    report.threads = o.threads ? *o.threads
+    report.threads = o.bench.threads ? *o.bench.threads
                      : environment ? std::atoi(environment)
                                    : static_cast<int>(std::thread::hardware_concurrency());
     report.backend = "llvmpipe";

@@ -6,6 +6,7 @@
 
 #include <rasterpipe/io/input_error.hpp>
 #include <rasterpipe/raster/fixed_point.hpp>
+#include <rasterpipe/raster/sample_pattern.hpp>
 
 namespace rasterpipe::cli {
 
@@ -18,6 +19,29 @@ bool wantsHelp(const std::vector<std::string>& words) {
 const std::string& ArgumentCursor::valueFor(const std::string& option) {
     if (done()) throw InputError("", option, "expects a value");
     return next();
+}
+
+bool ArgumentCursor::takeSceneArgument(const std::string& word, SceneArguments& scene) {
+    if (word == "--width") {
+        scene.size.width = parseImageDimension(word, valueFor(word));
+    } else if (word == "--height") {
+        scene.size.height = parseImageDimension(word, valueFor(word));
+    } else if (word == "--samples") {
+        scene.size.samples = parsePositiveInt(word, valueFor(word));
+        if (!isSupportedSampleCount(*scene.size.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
+    } else if (word == "--scene") {
+        const std::string& text = valueFor(word);
+        scene.gltf.sceneIndex = text == "0" ? 0 : parsePositiveInt(word, text);
+    } else if (word == "--camera") {
+        scene.gltf.camera = valueFor(word);
+    } else if (!word.empty() && word[0] == '-') {
+        return false;
+    } else if (scene.path.empty()) {
+        scene.path = word;
+    } else {
+        throw InputError("", word, "unexpected argument: only one scene at a time");
+    }
+    return true;
 }
 
 int ArgumentCursor::parsePositiveInt(const std::string& option, const std::string& text) {

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include <rasterpipe/gltf/gltf_scene.hpp>
 #include <rasterpipe/raster/backend_factory.hpp>
+#include <rasterpipe/scene/scene_file.hpp>
 #include <rasterpipe/scene/texture.hpp>
 
 namespace rasterpipe::cli {
@@ -19,6 +21,15 @@ bool wantsHelp(const std::vector<std::string>& words);
 // typo cannot ask oneTBB for a million threads.
 inline constexpr int kMaxThreads = 1024;
 
+// The words every command that loads a SCENE shares: the scene itself (the one word that is
+// not an option), --width, --height, --samples (loadSceneFile's ImageSizeOverride) and, for
+// glTF files, --scene N and --camera N|NAME.
+struct SceneArguments {
+    std::string path;
+    ImageSizeOverride size;
+    GltfLoadOptions gltf;
+};
+
 class ArgumentCursor {
 public:
     explicit ArgumentCursor(const std::vector<std::string>& words) : words_(words) {}
@@ -29,6 +40,10 @@ public:
 
     // The value after an option such as "-o OUT.png"; throws when it is missing.
     const std::string& valueFor(const std::string& option);
+
+    // Takes `word` (and the value after it) into `scene` when it is one of SceneArguments'
+    // words; false for any other option. Throws for a bad value and for a second scene.
+    bool takeSceneArgument(const std::string& word, SceneArguments& scene);
 
     // Parsers for option values; each throws an InputError naming `option`.
     static int parsePositiveInt(const std::string& option, const std::string& text);

@@ -18,7 +18,6 @@
 #include <rasterpipe/parallel/thread_limit.hpp>
 #include <rasterpipe/pipeline/render.hpp>
 #include <rasterpipe/raster/backend_factory.hpp>
-#include <rasterpipe/raster/sample_pattern.hpp>
 #include <rasterpipe/scene/scene_file.hpp>
 
 #include "arguments.hpp"
@@ -57,15 +56,9 @@ options:
 exit codes: 0 measured, 2 bad input, 3 internal error
 )";
 
-constexpr int kDefaultFrames = 10;
-
 struct BenchOptions {
-    std::string scenePath;
-    ImageSizeOverride size;
-    int frames = kDefaultFrames;
+    BenchArguments bench;
     RasterBackendKind backend = kDefaultRasterBackend;
-    int threads = 0;  // every core
-    GltfLoadOptions gltf;
 };
 
 BenchOptions parseBenchArguments(const Arguments& args) {
@@ -73,33 +66,11 @@ BenchOptions parseBenchArguments(const Arguments& args) {
     ArgumentCursor cursor(args);
     while (!cursor.done()) {
         std::string word = cursor.next();
-        if (word == "--width") {
-            o.size.width = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
-        } else if (word == "--height") {
-            o.size.height = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
-        } else if (word == "--samples") {
-            o.size.samples = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
-            if (!isSupportedSampleCount(*o.size.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
-        } else if (word == "--frames") {
-            o.frames = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
-        } else if (word == "--backend") {
-            o.backend = ArgumentCursor::parseRasterBackend(word, cursor.valueFor(word));
-        } else if (word == "--threads") {
-            o.threads = ArgumentCursor::parseThreadCount(word, cursor.valueFor(word));
-        } else if (word == "--scene") {
-            std::string text = cursor.valueFor(word);
-            o.gltf.sceneIndex = text == "0" ? 0 : ArgumentCursor::parsePositiveInt(word, text);
-        } else if (word == "--camera") {
-            o.gltf.camera = cursor.valueFor(word);
-        } else if (!word.empty() && word[0] == '-') {
-            throw InputError("", word, "unknown option (see 'rasterpipe bench --help')");
-        } else if (o.scenePath.empty()) {
-            o.scenePath = word;
-        } else {
-            throw InputError("", word, "unexpected argument: only one scene can be measured at a time");
-        }
+        if (takeBenchArgument(cursor, word, o.bench)) continue;
+        if (word == "--backend") o.backend = ArgumentCursor::parseRasterBackend(word, cursor.valueFor(word));
+        else throw InputError("", word, "unknown option (see 'rasterpipe bench --help')");
     }
-    if (o.scenePath.empty()) throw InputError("", "", "no scene given (see 'rasterpipe bench --help')");
+    if (o.bench.scene.path.empty()) throw InputError("", "", "no scene given (see 'rasterpipe bench --help')");
     return o;
 }
 
@@ -113,11 +84,12 @@ int runBench(const Arguments& args) {
     BenchOptions o = parseBenchArguments(args);
 
     auto loadStart = std::chrono::steady_clock::now();
-    Scene scene = loadSceneFile(o.scenePath, o.gltf, o.size);
+    const SceneArguments& s = o.bench.scene;
+    Scene scene = loadSceneFile(s.path, s.gltf, s.size);
     double loadMs = millisecondsSince(loadStart);
     for (const std::string& warning : scene.warnings) std::cerr << "rasterpipe bench: warning: " << warning << "\n";
 
-    ThreadLimit threadLimit(o.threads);
+    ThreadLimit threadLimit(o.bench.threads.value_or(0));  // 0: every core
     // One back end for every frame, as an application keeps its renderer between frames.
     std::unique_ptr<RasterBackend> backend = makeRasterBackend(o.backend);
     RenderOptions renderOptions;
@@ -126,7 +98,7 @@ int runBench(const Arguments& args) {
     std::uint64_t triangles = 0;
     bool first = true;
     BenchReport report;
-    report.frameMs = timeFrames(o.frames, [&] {
+    report.frameMs = timeFrames(o.bench.frames, [&] {
         RenderResult result = renderScene(scene, renderOptions);
         // Every frame draws the same scene: a different count would mean that the loop
         // measures something other than it says.

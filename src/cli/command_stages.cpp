@@ -54,11 +54,9 @@ constexpr int kDefaultMaxWidth = 400;
 constexpr int kDefaultMaxHeight = 300;
 
 struct StagesOptions {
-    std::string scenePath;
+    SceneArguments scene;
     std::string outputDir;
-    std::optional<int> width, height, samples;
     BackendOptions backend;
-    GltfLoadOptions gltf;
     bool quiet = false;
 };
 
@@ -67,29 +65,13 @@ StagesOptions parseStagesArguments(const Arguments& args) {
     ArgumentCursor cursor(args);
     while (!cursor.done()) {
         std::string word = cursor.next();
+        if (cursor.takeSceneArgument(word, o.scene)) continue;
         if (word == "-o" || word == "--output") o.outputDir = cursor.valueFor(word);
-        else if (word == "--width") o.width = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
-        else if (word == "--height") o.height = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
-        else if (word == "--samples") {
-            o.samples = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
-            if (!isSupportedSampleCount(*o.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
-        } else if (parseBackendOption(word, cursor, o.backend)) {
-        } else if (word == "--scene") {
-            std::string text = cursor.valueFor(word);
-            o.gltf.sceneIndex = text == "0" ? 0 : ArgumentCursor::parsePositiveInt(word, text);
-        } else if (word == "--camera") {
-            o.gltf.camera = cursor.valueFor(word);
-        } else if (word == "-q" || word == "--quiet") {
-            o.quiet = true;
-        } else if (!word.empty() && word[0] == '-') {
-            throw InputError("", word, "unknown option (see 'rasterpipe stages --help')");
-        } else if (o.scenePath.empty()) {
-            o.scenePath = word;
-        } else {
-            throw InputError("", word, "unexpected argument: only one scene at a time");
-        }
+        else if (parseBackendOption(word, cursor, o.backend)) continue;
+        else if (word == "-q" || word == "--quiet") o.quiet = true;
+        else throw InputError("", word, "unknown option (see 'rasterpipe stages --help')");
     }
-    if (o.scenePath.empty()) throw InputError("", "", "no scene given (see 'rasterpipe stages --help')");
+    if (o.scene.path.empty()) throw InputError("", "", "no scene given (see 'rasterpipe stages --help')");
     if (o.outputDir.empty()) throw InputError("", "", "no output directory given: use -o DIR");
     return o;
 }
@@ -105,20 +87,21 @@ int runStages(const Arguments& args) {
     std::filesystem::path dir = o.outputDir;
     if (!std::filesystem::is_directory(dir)) throw InputError(o.outputDir, "", "the output directory does not exist");
 
-    Scene scene = loadSceneFile(o.scenePath, o.gltf);
+    Scene scene = loadSceneFile(o.scene.path, o.scene.gltf);
+    std::optional<int> width = o.scene.size.width, height = o.scene.size.height;
     double aspect = static_cast<double>(scene.width) / scene.height;
-    if (o.width && !o.height) o.height = std::max(1, static_cast<int>(std::lround(*o.width / aspect)));
-    if (o.height && !o.width) o.width = std::max(1, static_cast<int>(std::lround(*o.height * aspect)));
-    if (!o.width) {
+    if (width && !height) height = std::max(1, static_cast<int>(std::lround(*width / aspect)));
+    if (height && !width) width = std::max(1, static_cast<int>(std::lround(*height * aspect)));
+    if (!width) {
         // Fit the box both ways: a tiny scene is enlarged so that the legend fits.
         double fit = std::min(kDefaultMaxWidth / static_cast<double>(scene.width),
                               kDefaultMaxHeight / static_cast<double>(scene.height));
-        o.width = std::max(1, static_cast<int>(std::lround(scene.width * fit)));
-        o.height = std::max(1, static_cast<int>(std::lround(scene.height * fit)));
+        width = std::max(1, static_cast<int>(std::lround(scene.width * fit)));
+        height = std::max(1, static_cast<int>(std::lround(scene.height * fit)));
     }
-    scene.width = *o.width;
-    scene.height = *o.height;
-    if (o.samples) scene.samples = *o.samples;
+    scene.width = *width;
+    scene.height = *height;
+    if (o.scene.size.samples) scene.samples = *o.scene.size.samples;
 
     ThreadLimit threadLimit(o.backend.threads);
     debug::StageRecorder recorder;
@@ -128,7 +111,7 @@ int runStages(const Arguments& args) {
     RenderResult result = renderScene(scene, options);
     std::vector<debug::StagePicture> pictures = debug::makeStagePictures(scene, recorder.recording(), result.framebuffer);
     for (const debug::StagePicture& picture : pictures) writeSrgb8Image(dir / picture.fileName, picture.image);
-    writeTextFileAtomically(dir / "stages.json", debug::formatStageDataJson(recorder.recording(), o.scenePath));
+    writeTextFileAtomically(dir / "stages.json", debug::formatStageDataJson(recorder.recording(), o.scene.path));
     if (!o.quiet) {
         std::cout << "rasterpipe stages: wrote";
         for (const debug::StagePicture& picture : pictures) std::cout << " " << picture.fileName;

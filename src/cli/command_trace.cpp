@@ -57,13 +57,11 @@ exit codes: 0 traced, 2 bad input (a pixel outside the image, no such triangle),
 )";
 
 struct TraceOptions {
-    std::string scenePath;
+    SceneArguments scene;
     std::optional<std::string> pixel, triangle;
     std::optional<std::string> output;
-    std::optional<int> width, height, samples;
     TextureLodRule textureLod = kDefaultTextureLodRule;
     BackendOptions backend;
-    GltfLoadOptions gltf;
     bool json = false;
 };
 
@@ -72,32 +70,16 @@ TraceOptions parseTraceArguments(const Arguments& args) {
     ArgumentCursor cursor(args);
     while (!cursor.done()) {
         std::string word = cursor.next();
+        if (cursor.takeSceneArgument(word, o.scene)) continue;
         if (word == "--pixel") o.pixel = cursor.valueFor(word);
         else if (word == "--triangle") o.triangle = cursor.valueFor(word);
         else if (word == "--json") o.json = true;
         else if (word == "-o" || word == "--output") o.output = cursor.valueFor(word);
-        else if (word == "--width") o.width = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
-        else if (word == "--height") o.height = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
-        else if (word == "--samples") {
-            o.samples = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
-            if (!isSupportedSampleCount(*o.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
-        } else if (word == "--texture-lod") {
-            o.textureLod = ArgumentCursor::parseTextureLodRule(word, cursor.valueFor(word));
-        } else if (parseBackendOption(word, cursor, o.backend)) {
-        } else if (word == "--scene") {
-            std::string text = cursor.valueFor(word);
-            o.gltf.sceneIndex = text == "0" ? 0 : ArgumentCursor::parsePositiveInt(word, text);
-        } else if (word == "--camera") {
-            o.gltf.camera = cursor.valueFor(word);
-        } else if (!word.empty() && word[0] == '-') {
-            throw InputError("", word, "unknown option (see 'rasterpipe trace --help')");
-        } else if (o.scenePath.empty()) {
-            o.scenePath = word;
-        } else {
-            throw InputError("", word, "unexpected argument: only one scene can be traced at a time");
-        }
+        else if (parseBackendOption(word, cursor, o.backend)) continue;
+        else if (word == "--texture-lod") o.textureLod = ArgumentCursor::parseTextureLodRule(word, cursor.valueFor(word));
+        else throw InputError("", word, "unknown option (see 'rasterpipe trace --help')");
     }
-    if (o.scenePath.empty()) throw InputError("", "", "no scene given (see 'rasterpipe trace --help')");
+    if (o.scene.path.empty()) throw InputError("", "", "no scene given (see 'rasterpipe trace --help')");
     if (o.pixel.has_value() == o.triangle.has_value()) {
         throw InputError("", "", "give exactly one of --pixel X,Y and --triangle MESH:PRIMITIVE:INDEX");
     }
@@ -119,7 +101,7 @@ int runTrace(const Arguments& args) {
         }
     }
     // The same size rules as `rasterpipe render`, so a trace describes the same image.
-    Scene scene = loadSceneFile(o.scenePath, o.gltf, {o.width, o.height, o.samples});
+    Scene scene = loadSceneFile(o.scene.path, o.scene.gltf, o.scene.size);
 
     debug::TraceRequest request;
     if (o.pixel) {
@@ -135,7 +117,7 @@ int runTrace(const Arguments& args) {
     }
 
     ThreadLimit threadLimit(o.backend.threads);
-    debug::PipelineTracer tracer(request, o.scenePath);
+    debug::PipelineTracer tracer(request, o.scene.path);
     RenderOptions options;
     options.observer = &tracer;
     options.textureLod = o.textureLod;

@@ -7,6 +7,18 @@
 
 namespace rasterpipe::cli {
 
+bool takeBenchArgument(ArgumentCursor& cursor, const std::string& word, BenchArguments& bench) {
+    if (cursor.takeSceneArgument(word, bench.scene)) return true;
+    if (word == "--frames") {
+        bench.frames = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+    } else if (word == "--threads") {
+        bench.threads = ArgumentCursor::parseThreadCount(word, cursor.valueFor(word));
+    } else {
+        return false;
+    }
+    return true;
+}
+
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }

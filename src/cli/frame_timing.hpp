@@ -12,10 +12,25 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "arguments.hpp"
+
 namespace rasterpipe::cli {
+
+// The words both benchmarks take: the scene's (SceneArguments), --frames N and --threads N.
+struct BenchArguments {
+    static constexpr int kDefaultFrames = 10;
+    SceneArguments scene;
+    int frames = kDefaultFrames;   // timed, after the warm-up frame
+    std::optional<int> threads;    // absent: every core
+};
+
+// Takes `word` (and its value) into `bench` when it is one of BenchArguments' words; false for
+// any other option. Throws for a bad value.
+bool takeBenchArgument(ArgumentCursor& cursor, const std::string& word, BenchArguments& bench);
 
 // Milliseconds on the steady clock since `start`.
 double millisecondsSince(std::chrono::steady_clock::time_point start);
