@@ -62,6 +62,7 @@ exit codes: 0 measured, 2 bad input, 3 no llvmpipe (or an OpenGL ES error)
 
 struct Options {
     cli::BenchArguments bench;
+    std::optional<int> threads;  // LP_NUM_THREADS; absent: llvmpipe's default
     std::optional<std::string> outputPath;
     gl_reference::ColorFormat format = gl_reference::ColorFormat::Rgba8;
 };
@@ -72,7 +73,9 @@ Options parseArguments(const std::vector<std::string>& args) {
     while (!cursor.done()) {
         std::string word = cursor.next();
         if (cli::takeBenchArgument(cursor, word, o.bench)) continue;
-        if (word == "--color-format") {
+        if (word == "--threads") {
+            o.threads = ArgumentCursor::parseThreadCount(word, cursor.valueFor(word));
+        } else if (word == "--color-format") {
             std::string text = cursor.valueFor(word);
             if (text == "srgb8") o.format = gl_reference::ColorFormat::Srgb8;
             else if (text == "rgba8") o.format = gl_reference::ColorFormat::Rgba8;
@@ -102,7 +105,7 @@ int run(const std::vector<std::string>& args) {
     Scene scene = loadSceneFile(s.path, s.gltf, s.size);
     double loadMs = cli::millisecondsSince(loadStart);
 
-    gl_reference::GlesContext context(o.bench.threads);
+    gl_reference::GlesContext context(o.threads);
     std::cerr << "llvmpipe_bench: GL_RENDERER = " << context.renderer() << "\n";
     gl_reference::SceneRenderer renderer(scene, scene.width, scene.height, o.format, scene.samples);
 
@@ -115,7 +118,7 @@ int run(const std::vector<std::string>& args) {
     report.width = scene.width;
     report.height = scene.height;
     const char* environment = std::getenv("LP_NUM_THREADS");
-    report.threads = o.bench.threads ? *o.bench.threads
+    report.threads = o.threads ? *o.threads
                      : environment ? std::atoi(environment)
                                    : static_cast<int>(std::thread::hardware_concurrency());
     report.backend = "llvmpipe";

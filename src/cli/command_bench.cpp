@@ -29,7 +29,7 @@ namespace rasterpipe::cli {
 
 namespace {
 
-constexpr const char* kBenchUsage = R"(usage: rasterpipe bench SCENE [options]
+const std::string kBenchUsage = R"(usage: rasterpipe bench SCENE [options]
 
 Loads SCENE (JSON, .gltf or .glb) once, renders one warm-up frame, then renders it N more
 times and prints one line (keys in this order, space separated):
@@ -38,19 +38,16 @@ times and prints one line (keys in this order, space separated):
   backend=B load_ms=L
 
 A frame is one call of the whole pipeline, vertex stages to the last fragment, allocating
-and clearing the framebuffer included; resolving, encoding and writing the image are not part
-of it (nothing is written). triangles counts the triangles submitted per frame, threads the threads actually
-allowed, load_ms the time to load the scene file (decoding textures and building mipmaps
-included).
+and clearing the framebuffer included; resolving, encoding and writing the image are not
+part of it (nothing is written). triangles counts the triangles submitted per frame, threads
+the threads allowed, load_ms the time to load the scene file (decoding textures and building
+mipmaps included).
 
 options:
   --width W, --height H    image size in pixels (1..16384), as for render (default: the scene's)
   --samples N              samples per pixel: 1, 2, 4, 8 or 16 (default: the scene's)
   --frames N               frames timed after the warm-up frame (default 10)
-  --backend tiled|reference
-                           the rasterizer, as for render (default tiled)
-  --threads N              use at most N threads (default: every core)
-  --scene N                glTF: bench scene N instead of the default scene
+)" + std::string(kBackendOptionsUsage) + R"(  --scene N                glTF: bench scene N instead of the default scene
   --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
 
 exit codes: 0 measured, 2 bad input, 3 internal error
@@ -58,7 +55,7 @@ exit codes: 0 measured, 2 bad input, 3 internal error
 
 struct BenchOptions {
     BenchArguments bench;
-    RasterBackendKind backend = kDefaultRasterBackend;
+    BackendOptions backend;
 };
 
 BenchOptions parseBenchArguments(const Arguments& args) {
@@ -67,8 +64,7 @@ BenchOptions parseBenchArguments(const Arguments& args) {
     while (!cursor.done()) {
         std::string word = cursor.next();
         if (takeBenchArgument(cursor, word, o.bench)) continue;
-        if (word == "--backend") o.backend = ArgumentCursor::parseRasterBackend(word, cursor.valueFor(word));
-        else throw InputError("", word, "unknown option (see 'rasterpipe bench --help')");
+        if (!parseBackendOption(word, cursor, o.backend)) throw InputError("", word, "unknown option (see 'rasterpipe bench --help')");
     }
     if (o.bench.scene.path.empty()) throw InputError("", "", "no scene given (see 'rasterpipe bench --help')");
     return o;
@@ -89,9 +85,9 @@ int runBench(const Arguments& args) {
     double loadMs = millisecondsSince(loadStart);
     for (const std::string& warning : scene.warnings) std::cerr << "rasterpipe bench: warning: " << warning << "\n";
 
-    ThreadLimit threadLimit(o.bench.threads.value_or(0));  // 0: every core
+    ThreadLimit threadLimit(o.backend.threads);
     // One back end for every frame, as an application keeps its renderer between frames.
-    std::unique_ptr<RasterBackend> backend = makeRasterBackend(o.backend);
+    std::unique_ptr<RasterBackend> backend = makeRasterBackend(o.backend.backend);
     RenderOptions renderOptions;
     renderOptions.backend = backend.get();
 
@@ -110,7 +106,7 @@ int runBench(const Arguments& args) {
     report.width = scene.width;
     report.height = scene.height;
     report.threads = threadLimit.threads();
-    report.backend = rasterBackendName(o.backend);
+    report.backend = rasterBackendName(o.backend.backend);
     report.loadMs = loadMs;
     std::cout << formatBenchReport(report);
     return kExitSuccess;

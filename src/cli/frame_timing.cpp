@@ -9,13 +9,8 @@ namespace rasterpipe::cli {
 
 bool takeBenchArgument(ArgumentCursor& cursor, const std::string& word, BenchArguments& bench) {
     if (cursor.takeSceneArgument(word, bench.scene)) return true;
-    if (word == "--frames") {
-        bench.frames = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
-    } else if (word == "--threads") {
-        bench.threads = ArgumentCursor::parseThreadCount(word, cursor.valueFor(word));
-    } else {
-        return false;
-    }
+    if (word != "--frames") return false;
+    bench.frames = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
     return true;
 }
 

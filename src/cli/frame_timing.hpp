@@ -12,7 +12,6 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,12 +19,12 @@
 
 namespace rasterpipe::cli {
 
-// The words both benchmarks take: the scene's (SceneArguments), --frames N and --threads N.
+// The words both benchmarks take: the scene's (SceneArguments) and --frames N. (--threads
+// means oneTBB's limit to one and LP_NUM_THREADS to the other: each parses its own.)
 struct BenchArguments {
     static constexpr int kDefaultFrames = 10;
     SceneArguments scene;
     int frames = kDefaultFrames;   // timed, after the warm-up frame
-    std::optional<int> threads;    // absent: every core
 };
 
 // Takes `word` (and its value) into `bench` when it is one of BenchArguments' words; false for
