@@ -11,3 +11,6 @@ add_test(NAME cli.missing_oiio_module
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/missing_oiio_module.sh $<TARGET_FILE:rasterpipe> ${PROJECT_SOURCE_DIR}
     ${PROJECT_BINARY_DIR})
 set_tests_properties(cli.startup_libraries cli.missing_oiio_module PROPERTIES LABELS cli)
+add_test(NAME cli.bench_command
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_command.sh $<TARGET_FILE:rasterpipe>)
+set_tests_properties(cli.bench_command PROPERTIES LABELS cli)
