@@ -45,6 +45,8 @@ LoadedModule loadModule() {
         std::error_code error;
         if (!std::filesystem::exists(path, error)) continue;
         // RTLD_LOCAL: the module's copies of our code and OpenImageIO's symbols stay its own.
+        // RTLD_NOW: a library of the chain that does not fit fails here, with dlerror's
+        // reason, not in the middle of a command (RTLD_LAZY measured no faster).
         void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
         if (!handle) {
             loaded.problem = dlerror();
