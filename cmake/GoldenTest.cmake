@@ -6,7 +6,10 @@
 #       [FAIL <x>] [FAILPERCENT <p>] [HARDFAIL <x>] [WARN <x>] [WARNPERCENT <p>]
 #       [REASON "<why these thresholds>"])
 #
-# registers the ctest test `golden.<name>` (label `golden`). Thresholds left out take
+# registers two ctest tests against the same reference: `golden.<name>`, rendered by the tiled
+# back end, the default (labels `golden` and `golden-tiled`), and `golden-reference.<name>`,
+# rendered by the reference back end (labels `golden` and `golden-reference`); issue 10 asks
+# the whole suite to pass under both. Thresholds left out take
 # idiff's defaults (FAIL 1e-6, FAILPERCENT 0, HARDFAIL inf, WARN 1e-6, WARNPERCENT 0), that
 # is, an exact match of the 8-bit values. A test that loosens any threshold must say why in
 # REASON; docs/golden-tests.md lists every test with its thresholds and reason, and the test
@@ -17,7 +20,10 @@
 #
 # Each test writes a manifest, <build>/golden/<name>.golden.cmake, holding exactly the render
 # and compare commands; the ctest driver and tools/update-golden both read it, so a reference
-# is regenerated with exactly the command the test runs (tools/golden/golden-test.cmake).
+# is regenerated with exactly the command the test runs (tools/golden/golden-test.cmake): the
+# command of golden-reference.<name>, since a reference picture comes from the reference back
+# end, the definition the tiled one is checked against. One manifest and one reference per
+# image; the back end is the driver's GOLDEN_BACKEND, not part of the manifest.
 
 include_guard(GLOBAL)
 
@@ -114,11 +120,19 @@ function(rasterpipe_add_golden_test)
   file(GENERATE OUTPUT "${manifest}" CONTENT "${content}")
 
   cmake_path(SET driver NORMALIZE "${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../tools/golden/golden-test.cmake")
-  add_test(NAME golden.${ARG_NAME}
-    COMMAND ${CMAKE_COMMAND} -DGOLDEN_MANIFEST=${manifest} -DGOLDEN_MODE=test -P ${driver})
-  set_tests_properties(golden.${ARG_NAME} PROPERTIES
-    LABELS golden
-    REQUIRED_FILES "${PROJECT_SOURCE_DIR}/${ARG_SCENE}")
+  foreach(backend tiled reference)
+    if(backend STREQUAL "tiled")
+      set(test_name golden.${ARG_NAME})
+    else()
+      set(test_name golden-${backend}.${ARG_NAME})
+    endif()
+    add_test(NAME ${test_name}
+      COMMAND ${CMAKE_COMMAND} -DGOLDEN_MANIFEST=${manifest} -DGOLDEN_MODE=test -DGOLDEN_BACKEND=${backend}
+              -P ${driver})
+    set_tests_properties(${test_name} PROPERTIES
+      LABELS "golden;golden-${backend}"
+      REQUIRED_FILES "${PROJECT_SOURCE_DIR}/${ARG_SCENE}")
+  endforeach()
 
   # The row docs/golden-tests.md must carry for this test.
   string(REPLACE "|" "\\|" reason_cell "${ARG_REASON}")

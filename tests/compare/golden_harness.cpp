@@ -5,7 +5,9 @@
 // create it; update-golden creates it ("new reference"), keeps it when nothing changed
 // ("unchanged"), and replaces it saying what changed; a changed picture fails the test with
 // the summary and the paths of the actual, difference and side-by-side pictures; loosened
-// thresholds are honoured; the docs table check catches a stale table.
+// thresholds are honoured; the docs table check catches a stale table; the two tests of an
+// image render with `--backend tiled` and `--backend reference` into pictures of their own,
+// and update-golden renders references with the reference back end.
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -45,11 +47,17 @@ int main() {
     const fs::path repo = root / "repo", build = root / "build", golden = build / "golden";
     fs::create_directories(golden);
 
-    // The stand-in renderer: `render SCENE -o OUT ...` copies SCENE; everything else is the
-    // real rasterpipe.
+    // The stand-in renderer: `render SCENE -o OUT ...` copies SCENE and logs its arguments;
+    // everything else is the real rasterpipe.
     const fs::path renderer = root / "fake-rasterpipe";
-    writeText(renderer, "#!/bin/sh\nif [ \"$1\" = render ]; then cp \"$2\" \"$4\"; exit $?; fi\nexec " +
-                            shellQuote(RASTERPIPE_CLI) + " \"$@\"\n");
+    const fs::path renderLog = root / "render.log";
+    writeText(renderer, "#!/bin/sh\nif [ \"$1\" = render ]; then echo \"$@\" > " + shellQuote(renderLog.string()) +
+                            "; cp \"$2\" \"$4\"; exit $?; fi\nexec " + shellQuote(RASTERPIPE_CLI) + " \"$@\"\n");
+    auto lastRenderEndsWith = [&](const std::string& tail) {
+        std::string line = readFile(renderLog);
+        while (!line.empty() && line.back() == '\n') line.pop_back();
+        return line.size() >= tail.size() && line.compare(line.size() - tail.size(), tail.size(), tail) == 0;
+    };
     fs::permissions(renderer, fs::perms::owner_all);
 
     OIIO::ImageBuf picture = makePicture(40, 30);
@@ -69,10 +77,11 @@ int main() {
     manifest("loose", "scenes/pic2.png", "0.5", "5");
     writeText(golden / "index.txt", "exact\nloose\n");
 
-    auto test = [&](const std::string& name) {
+    auto test = [&](const std::string& name, const std::string& backend = "tiled") {
         // (cmake reads -D only before -P.)
         return runCommand("cmake -DGOLDEN_MANIFEST=" + shellQuote((golden / (name + ".golden.cmake")).string()) +
-                              " -DGOLDEN_MODE=test -P " + shellQuote((source / "tools/golden/golden-test.cmake").string()),
+                              " -DGOLDEN_MODE=test" + (backend.empty() ? "" : " -DGOLDEN_BACKEND=" + backend) +
+                              " -P " + shellQuote((source / "tools/golden/golden-test.cmake").string()),
                           root);
     };
     auto update = [&](const std::string& names) {
@@ -89,9 +98,18 @@ int main() {
     check(r.exitCode == 0 && has(r, "exact: new reference tests/golden/exact.png") && has(r, "loose: new reference"),
           "update-golden --all creates the references", r);
     check(fs::exists(repo / "tests/golden/exact.png"), "the reference is in tests/golden/", r);
+    check(lastRenderEndsWith("--width 40 --backend reference"), "update-golden renders with the reference back end", r);
 
     r = test("exact");
-    check(r.exitCode == 0 && has(r, "PASS: "), "the test passes against its new reference", r);
+    check(r.exitCode == 0 && has(r, "golden.exact: PASS: "), "the test passes against its new reference", r);
+    check(lastRenderEndsWith("--width 40 --backend tiled") && fs::exists(golden / "exact.actual.png"),
+          "golden.NAME renders with the tiled back end to NAME.actual.png", r);
+    r = test("exact", "reference");
+    check(r.exitCode == 0 && has(r, "golden-reference.exact: PASS: "), "golden-reference.NAME passes too", r);
+    check(lastRenderEndsWith("--width 40 --backend reference") && fs::exists(golden / "exact.reference.actual.png"),
+          "golden-reference.NAME renders with the reference back end to NAME.reference.actual.png", r);
+    r = test("exact", "");
+    check(r.exitCode != 0 && has(r, "GOLDEN_BACKEND must be tiled or reference"), "a test without a back end is refused", r);
 
     r = update("exact");
     check(r.exitCode == 0 && has(r, "exact: unchanged"), "update-golden keeps an unchanged reference", r);
@@ -115,6 +133,16 @@ int main() {
     check(fs::exists(golden / "exact.actual.png") && fs::exists(golden / "exact.diff.png") &&
               fs::exists(golden / "exact.side.png"),
           "the actual, difference and side-by-side pictures exist", r);
+
+    r = test("exact", "reference");
+    check(r.exitCode != 0 && has(r, "golden-reference.exact: the picture differs") &&
+              has(r, "actual:       " + (golden / "exact.reference.actual.png").string()) &&
+              has(r, "side by side: " + (golden / "exact.reference.side.png").string()) &&
+              !has(r, "fix the back end"),
+          "golden-reference.NAME fails with its own pictures", r);
+    r = test("exact");
+    check(has(r, "If golden-reference.exact passes, the tiled back end differs"),
+          "golden.NAME's failure says to fix the tiled back end when the reference back end passes", r);
 
     r = test("loose");
     check(r.exitCode == 0 && has(r, "WARN: "), "loosened thresholds (fail 0.5, 5%) let one pixel through as a warning", r);

@@ -1,14 +1,19 @@
 # The driver behind every golden test and behind tools/update-golden, run as
-#   cmake -DGOLDEN_MANIFEST=<build>/golden/<name>.golden.cmake -DGOLDEN_MODE=test|update -P golden-test.cmake
+#   cmake -DGOLDEN_MANIFEST=<build>/golden/<name>.golden.cmake -DGOLDEN_MODE=test -DGOLDEN_BACKEND=tiled|reference -P golden-test.cmake
+#   cmake -DGOLDEN_MANIFEST=<build>/golden/<name>.golden.cmake -DGOLDEN_MODE=update -P golden-test.cmake
 # The manifest (written by rasterpipe_add_golden_test, cmake/GoldenTest.cmake) fixes the scene,
 # the render arguments and the thresholds; both modes render with the same function below, so
-# a reference is regenerated with exactly the command its test runs.
+# a reference is regenerated with exactly the command its test golden-reference.<name> runs.
 #
-# test:   render to <build>/golden/<name>.actual.png, compare with tests/golden/<name>.png,
-#         write <name>.diff.png and <name>.side.png; on failure print the summary and the three
-#         paths and exit non-zero. Never touches the reference.
-# update: render to <name>.new.png, say what changed against the current reference (or that
-#         it is new) and replace the reference. Only tools/update-golden runs this mode.
+# test:   render with `--backend GOLDEN_BACKEND` to <build>/golden/<name>.actual.png (tiled, the
+#         test golden.<name>) or <name>.reference.actual.png (reference, golden-reference.<name>),
+#         compare with tests/golden/<name>.png, write the difference and side-by-side pictures
+#         next to it; on failure print the summary and the three paths and exit non-zero. Never
+#         touches the reference.
+# update: render with `--backend reference` (a reference picture is the reference back end's:
+#         the tiled back end is checked against it, never the other way round) to
+#         <name>.new.png, say what changed against the current reference (or that it is new)
+#         and replace the reference. Only tools/update-golden runs this mode.
 cmake_minimum_required(VERSION 3.25)
 
 if(NOT GOLDEN_MANIFEST OR NOT EXISTS "${GOLDEN_MANIFEST}")
@@ -16,12 +21,25 @@ if(NOT GOLDEN_MANIFEST OR NOT EXISTS "${GOLDEN_MANIFEST}")
 endif()
 include("${GOLDEN_MANIFEST}")
 
-set(test_name "golden.${GOLDEN_NAME}")
+if(GOLDEN_MODE STREQUAL "update")
+  set(GOLDEN_BACKEND reference)
+elseif(NOT GOLDEN_BACKEND STREQUAL "tiled" AND NOT GOLDEN_BACKEND STREQUAL "reference")
+  message(FATAL_ERROR "golden-test.cmake: GOLDEN_BACKEND must be tiled or reference, got '${GOLDEN_BACKEND}'")
+endif()
+# The tiled back end's test keeps the plain names (it is the default back end); the reference
+# back end's pictures carry its name, so that both tests of one image can run at once.
+if(GOLDEN_BACKEND STREQUAL "tiled")
+  set(test_name "golden.${GOLDEN_NAME}")
+  set(picture_stem "${GOLDEN_OUTPUT_DIR}/${GOLDEN_NAME}")
+else()
+  set(test_name "golden-${GOLDEN_BACKEND}.${GOLDEN_NAME}")
+  set(picture_stem "${GOLDEN_OUTPUT_DIR}/${GOLDEN_NAME}.${GOLDEN_BACKEND}")
+endif()
 set(reference "${GOLDEN_SOURCE_DIR}/tests/golden/${GOLDEN_NAME}.png")
 set(reference_shown "tests/golden/${GOLDEN_NAME}.png")
-set(actual "${GOLDEN_OUTPUT_DIR}/${GOLDEN_NAME}.actual.png")
-set(diff "${GOLDEN_OUTPUT_DIR}/${GOLDEN_NAME}.diff.png")
-set(side "${GOLDEN_OUTPUT_DIR}/${GOLDEN_NAME}.side.png")
+set(actual "${picture_stem}.actual.png")
+set(diff "${picture_stem}.diff.png")
+set(side "${picture_stem}.side.png")
 set(candidate "${GOLDEN_OUTPUT_DIR}/${GOLDEN_NAME}.new.png")
 file(MAKE_DIRECTORY "${GOLDEN_OUTPUT_DIR}")
 
@@ -41,7 +59,7 @@ endmacro()
 function(golden_render output)
   file(REMOVE "${output}")
   set(command "${GOLDEN_RASTERPIPE}" render "${GOLDEN_SOURCE_DIR}/${GOLDEN_SCENE}" -o "${output}"
-      ${GOLDEN_RENDER_ARGS})
+      ${GOLDEN_RENDER_ARGS} --backend ${GOLDEN_BACKEND})
   execute_process(COMMAND ${command}
     RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT result EQUAL 0 OR NOT EXISTS "${output}")
@@ -75,12 +93,17 @@ if(GOLDEN_MODE STREQUAL "test")
     set(what "the comparison could not be made (exit ${result})")
   endif()
   list(JOIN threshold_options " " thresholds_shown)
+  set(backend_hint "")
+  if(GOLDEN_BACKEND STREQUAL "tiled")
+    set(backend_hint "  If golden-reference.${GOLDEN_NAME} passes, the tiled back end differs from the reference back end: fix the back end, not the reference.\n")
+  endif()
   string(CONCAT failure "${test_name}: ${what}\n"
     "  ${summary}${err}\n"
     "  actual:       ${actual}\n"
     "  difference:   ${diff}\n"
     "  side by side: ${side}   (expected | actual | difference)\n"
     "  thresholds: ${thresholds_shown}\n"
+    "${backend_hint}"
     "  If the change is intended: tools/update-golden --build-dir ${GOLDEN_BINARY_DIR} ${GOLDEN_NAME}")
   golden_fail()
 elseif(GOLDEN_MODE STREQUAL "update")
