@@ -112,4 +112,14 @@ RasterStatistics rasterizePoints(std::span<const ScreenVertex> points, const Dra
     return stats;
 }
 
+RasterStatistics RasterBackend::drawLines(std::span<const ScreenLine> lines, const DrawState& state,
+                                          Framebuffer& target) {
+    return rasterizeLines(lines, state, target);
+}
+
+RasterStatistics RasterBackend::drawPoints(std::span<const ScreenVertex> points, const DrawState& state,
+                                           Framebuffer& target) {
+    return rasterizePoints(points, state, target);
+}
+
 }  // namespace rasterpipe

@@ -8,7 +8,6 @@
 #include <cmath>
 
 #include <rasterpipe/raster/fragment_quad.hpp>
-#include <rasterpipe/raster/line_point_rasterizer.hpp>
 #include <rasterpipe/raster/output_merger.hpp>
 #include <rasterpipe/raster/sample_pattern.hpp>
 #include <rasterpipe/raster/triangle_setup.hpp>
@@ -30,13 +29,6 @@ public:
         return stats;
     }
 
-    RasterStatistics drawLines(std::span<const ScreenLine> lines, const DrawState& state, Framebuffer& target) override {
-        return rasterizeLines(lines, state, target);
-    }
-    RasterStatistics drawPoints(std::span<const ScreenVertex> points, const DrawState& state,
-                                Framebuffer& target) override {
-        return rasterizePoints(points, state, target);
-    }
 
 private:
     void drawTriangle(const ScreenTriangle& triangle, const DrawState& state, Framebuffer& target,

@@ -17,13 +17,12 @@
 #include <cstdint>
 #include <vector>
 
-#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <rasterpipe/raster/stage_clock.hpp>
+#include <rasterpipe/parallel/parallel_for.hpp>
 #include <rasterpipe/raster/backend_factory.hpp>
 #include <rasterpipe/raster/fragment_quad.hpp>
-#include <rasterpipe/raster/line_point_rasterizer.hpp>
 #include <rasterpipe/raster/output_merger.hpp>
 #include <rasterpipe/raster/sample_pattern.hpp>
 #include <rasterpipe/raster/triangle_setup.hpp>
@@ -195,13 +194,6 @@ public:
 
     RasterStatistics drawTriangles(std::span<const ScreenTriangle> triangles, const DrawState& state,
                                    Framebuffer& target) override;
-    RasterStatistics drawLines(std::span<const ScreenLine> lines, const DrawState& state, Framebuffer& target) override {
-        return rasterizeLines(lines, state, target);
-    }
-    RasterStatistics drawPoints(std::span<const ScreenVertex> points, const DrawState& state,
-                                Framebuffer& target) override {
-        return rasterizePoints(points, state, target);
-    }
 
 private:
     void setUpChunk(std::span<const ScreenTriangle> chunk);
@@ -217,10 +209,9 @@ private:
 
 void TiledBackend::setUpChunk(std::span<const ScreenTriangle> chunk) {
     setups_.resize(chunk.size());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunk.size(), kSetupGrain),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                          for (std::size_t i = range.begin(); i != range.end(); ++i) setups_[i] = setupTriangle(chunk[i]);
-                      });
+    parallelForRange(chunk.size(), kSetupGrain, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i != end; ++i) setups_[i] = setupTriangle(chunk[i]);
+    });
 }
 
 // Each slice of the chunk appends its triangles, in order, to its own list per tile; a tile

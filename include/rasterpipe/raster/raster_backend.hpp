@@ -91,11 +91,13 @@ public:
                                            Framebuffer& target) = 0;
     // One-pixel-wide lines: the pixel whose centre is nearest the line along the minor axis,
     // for each pixel centre crossed along the major axis (half-open at the end point).
+    // Lines and points default to the shared rasterizer of line_point_rasterizer.hpp, which
+    // every back end uses today (they are a small part of any scene).
     virtual RasterStatistics drawLines(std::span<const ScreenLine> lines, const DrawState& state,
-                                       Framebuffer& target) = 0;
+                                       Framebuffer& target);
     // Points of size 1: the pixel that contains the point.
     virtual RasterStatistics drawPoints(std::span<const ScreenVertex> points, const DrawState& state,
-                                        Framebuffer& target) = 0;
+                                        Framebuffer& target);
 };
 
 std::unique_ptr<RasterBackend> makeReferenceBackend();  // reference_backend.cpp
