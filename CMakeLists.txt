@@ -38,6 +38,8 @@ find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)
+# Google Highway: the rasterizer's SIMD kernels, one binary for SSE4, AVX2 and AVX-512.
+find_package(hwy REQUIRED)
 if(RASTERPIPE_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -27,6 +27,7 @@ public:
     LambertShader(const Material& material, const std::vector<EyeSpaceLight>& lights)
         : material_(material), lights_(lights) {}
     VaryingMask varyingsRead() const override;
+    bool mayDiscard() const override { return material_.alphaMode == AlphaMode::Mask; }
     void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
 
 private:

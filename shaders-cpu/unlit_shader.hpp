@@ -12,6 +12,7 @@ class UnlitShader final : public FragmentShader {
 public:
     explicit UnlitShader(const Material& material) : material_(material) {}
     VaryingMask varyingsRead() const override;
+    bool mayDiscard() const override { return material_.alphaMode == AlphaMode::Mask; }
     void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
 
 private:

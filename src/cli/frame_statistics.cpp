@@ -29,7 +29,8 @@ void printFrameStatistics(std::ostream& out, const RenderResult& frame, const Ou
         << " back-facing, " << c.piecesDegenerate << " degenerate after snapping, " << c.screenTrianglesDrawn
         << " drawn\n";
     out << "fragments: " << c.raster.fragmentsShaded << " shaded (" << c.raster.fragmentsDiscarded << " discarded), "
-        << c.raster.fragmentsDepthRejected << " depth-rejected; samples: " << c.raster.samplesCovered << " covered, "
+        << c.raster.fragmentsDepthRejected << " depth-rejected, " << c.raster.fragmentsHidden
+        << " hidden before shading; samples: " << c.raster.samplesCovered << " covered, "
         << c.raster.samplesPassedDepth << " written\n";
 }
 

@@ -14,6 +14,8 @@ add_library(rasterpipe_pipeline STATIC
   ${PROJECT_SOURCE_DIR}/src/raster/triangle_setup.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/fragment_batch.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/fragment_quad.cpp
+  ${PROJECT_SOURCE_DIR}/src/raster/batch_interpolation.cpp
+  ${PROJECT_SOURCE_DIR}/src/raster/block_coverage.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/line_point_rasterizer.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/reference_backend.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/tiled_backend.cpp
@@ -24,4 +26,4 @@ add_library(rasterpipe_pipeline STATIC
   ${PROJECT_SOURCE_DIR}/shaders-cpu/unlit_shader.cpp
   ${PROJECT_SOURCE_DIR}/shaders-cpu/lambert_shader.cpp)
 target_include_directories(rasterpipe_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rasterpipe_pipeline PUBLIC rasterpipe_math rasterpipe_image rasterpipe_parallel PRIVATE rasterpipe_warnings)
+target_link_libraries(rasterpipe_pipeline PUBLIC rasterpipe_math rasterpipe_image rasterpipe_parallel PRIVATE rasterpipe_warnings hwy::hwy)

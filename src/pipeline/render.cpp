@@ -1,6 +1,7 @@
 #include <rasterpipe/pipeline/render.hpp>
 
 #include <algorithm>
+#include <deque>
 #include <limits>
 #include <vector>
 
@@ -238,12 +239,17 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
     std::vector<TriangleStagesPiece> pieces;
     std::vector<ScreenLine> lines;
     std::vector<ScreenVertex> points;
+    // A frame lets the back end hold opaque draws back and shade only what stays visible
+    // (raster_backend.hpp); the shaders must then live until endFrame. With an observer every
+    // draw completes before the next, so what it sees between draws is the framebuffer so far.
+    std::deque<UnlitShader> unlitShaders;
+    std::deque<LambertShader> lambertShaders;
+    if (!observer) backend->beginFrame(result.framebuffer);
     for (const MeshInstance* instance : order) {
         const Material& material = instance->material;
-        UnlitShader unlit(material);
-        LambertShader lambert(material, lights);
         DrawState state;
-        state.shader = material.unlit ? static_cast<const FragmentShader*>(&unlit) : &lambert;
+        if (material.unlit) state.shader = &unlitShaders.emplace_back(material);
+        else state.shader = &lambertShaders.emplace_back(material, lights);
         state.textureLod = options.textureLod;
         state.measureTimes = options.measureTimes;
         if (material.alphaMode == AlphaMode::Blend) {
@@ -277,6 +283,7 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
         }
         if (observer) observer->onInstanceEnd(static_cast<std::size_t>(instance - scene.instances.data()));
     }
+    if (!observer) result.counts.raster += backend->endFrame(result.framebuffer);
     if (observer) observer->onFrameEnd(result.framebuffer);
     return result;
 }

@@ -1,6 +1,9 @@
 #include <rasterpipe/raster/fragment_quad.hpp>
 
 #include <algorithm>
+#include <bit>
+
+#include <rasterpipe/raster/batch_interpolation.hpp>
 
 namespace rasterpipe {
 
@@ -78,34 +81,17 @@ void setTexcoordDerivatives(FragmentBatch& batch, const TriangleSetup& setup, in
     }
 }
 
-// The perspective weights of a quad's four lanes, lane by lane as perspectiveWeightsAt
-// computes them (the same operations in the same order, so the same doubles), written as loops
-// over the lanes that the compiler vectorizes.
-void quadPerspectiveWeights(const TriangleSetup& setup, const FragmentBatch& batch, int quad,
-                            double q[3][kQuadLanes]) {
-    const int first = quad * kQuadLanes;
-    if (!setup.attributePlanesValid) {
-        for (int corner = 0; corner < kQuadLanes; ++corner) {
-            double w[3];
-            perspectiveWeightsAt(setup, pixelCentre(batch.laneX(first + corner), batch.laneY(first + corner)), w);
-            for (int v = 0; v < 3; ++v) q[v][corner] = w[v];
+// Every lane's varyings one by one, for a triangle whose attribute planes are not valid
+// (degenerate before snapping, not after): attributeBarycentricsAt falls back to the snapped
+// barycentrics, per pixel.
+void interpolateLanesOneByOne(FragmentBatch& batch, const TriangleSetup& setup) {
+    for (int lane = 0; lane < batch.laneCount(); ++lane) {
+        double q[3];
+        perspectiveWeightsAt(setup, pixelCentre(batch.laneX(lane), batch.laneY(lane)), q);
+        for (VaryingMask m = batch.varyingMask; m != 0; m &= m - 1) {
+            const int slot = std::countr_zero(m);
+            batch.varyings[slot][lane] = blendSlot(setup, q, slot);
         }
-        return;
-    }
-    const double x = batch.quadX[static_cast<std::size_t>(quad)], y = batch.quadY[static_cast<std::size_t>(quad)];
-    const double w0 = setup.vertices[0].inverseW, w1 = setup.vertices[1].inverseW, w2 = setup.vertices[2].inverseW;
-    for (int corner = 0; corner < kQuadLanes; ++corner) {
-        // attributeBarycentricsAt at the lane's pixel centre.
-        double dx = (x + static_cast<double>(corner & 1) + 0.5) - setup.attributeOrigin.x;
-        double dy = (y - static_cast<double>(corner >> 1) + 0.5) - setup.attributeOrigin.y;
-        double l0 = 1.0 + (setup.dLambda0.x * dx + setup.dLambda0.y * dy);
-        double l1 = setup.dLambda1.x * dx + setup.dLambda1.y * dy;
-        double l2 = 1.0 - l0 - l1;
-        double q0 = l0 * w0, q1 = l1 * w1, q2 = l2 * w2;
-        double inverse = 1.0 / (q0 + q1 + q2);
-        q[0][corner] = q0 * inverse;
-        q[1][corner] = q1 * inverse;
-        q[2][corner] = q2 * inverse;
     }
 }
 
@@ -130,25 +116,17 @@ void beginFragmentBatch(FragmentBatch& batch, const ScreenTriangle& triangle, Te
     batch.faceNormal = triangle.faceNormal;
 }
 
-void appendFragmentQuad(FragmentBatch& batch, const TriangleSetup& setup, int quadX, int quadY,
-                        std::uint32_t liveLanes) {
+void appendFragmentQuad(FragmentBatch& batch, int quadX, int quadY, std::uint32_t liveLanes) {
     const int quad = batch.quadCount++;
     batch.quadX[static_cast<std::size_t>(quad)] = quadX;
     batch.quadY[static_cast<std::size_t>(quad)] = quadY;
     batch.liveMask |= (liveLanes & 0xfu) << (quad * kQuadLanes);
-    double q[3][kQuadLanes];
-    quadPerspectiveWeights(setup, batch, quad, q);
-    const int first = quad * kQuadLanes;
-    for (VaryingMask m = batch.varyingMask; m != 0; m &= m - 1) {
-        const int slot = std::countr_zero(m);
-        const double a = setup.vertices[0].varyings.values[static_cast<std::size_t>(slot)];
-        const double b = setup.vertices[1].varyings.values[static_cast<std::size_t>(slot)];
-        const double c = setup.vertices[2].varyings.values[static_cast<std::size_t>(slot)];
-        float* out = &batch.varyings[slot][first];
-        for (int corner = 0; corner < kQuadLanes; ++corner)
-            out[corner] = static_cast<float>(q[0][corner] * a + q[1][corner] * b + q[2][corner] * c);
-    }
-    setTexcoordDerivatives(batch, setup, quad);
+}
+
+void interpolateFragmentBatch(FragmentBatch& batch, const TriangleSetup& setup) {
+    if (setup.attributePlanesValid) interpolateBatchVaryings(batch, setup);
+    else interpolateLanesOneByOne(batch, setup);
+    for (int quad = 0; quad < batch.quadCount; ++quad) setTexcoordDerivatives(batch, setup, quad);
 }
 
 void setSingleFragment(FragmentBatch& batch, int x, int y, const Varyings& varyings, Vec3f faceNormal,
@@ -175,7 +153,8 @@ int singlePixelBatch(FragmentBatch& batch, const TriangleSetup& setup, const Scr
                      TextureLodRule rule, int framebufferHeight) {
     QuadPosition quad = quadOfPixel(x, y, framebufferHeight);
     beginFragmentBatch(batch, triangle, rule, kAllVaryings);
-    appendFragmentQuad(batch, setup, quad.x, quad.y, 1u << quad.lane);
+    appendFragmentQuad(batch, quad.x, quad.y, 1u << quad.lane);
+    interpolateFragmentBatch(batch, setup);
     return quad.lane;
 }
 

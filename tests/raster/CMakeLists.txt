@@ -7,7 +7,8 @@ rasterpipe_add_unit_test(raster_tests
           test_backend_shading.cpp
           test_backend_lines_points.cpp
           test_backend_random_frames.cpp
-  LIBS rasterpipe_pipeline)
+          test_hidden_surface_removal.cpp
+  LIBS rasterpipe_pipeline rasterpipe_parallel)
 rasterpipe_add_unit_test(raster_equivalence_tests
   SOURCES backend_test_support.cpp test_backend_equivalence.cpp
   LIBS rasterpipe_scene rasterpipe_pipeline rasterpipe_parallel)

@@ -200,6 +200,20 @@ void expectSameStatistics(const RasterStatistics& actual, const RasterStatistics
     EXPECT_EQ(actual.fragmentsDepthRejected, expected.fragmentsDepthRejected);
     EXPECT_EQ(actual.samplesCovered, expected.samplesCovered);
     EXPECT_EQ(actual.samplesPassedDepth, expected.samplesPassedDepth);
+    EXPECT_EQ(actual.fragmentsHidden, expected.fragmentsHidden);
+}
+
+void expectSameStatisticsUpToHiddenSurfaces(const RasterStatistics& actual, const RasterStatistics& expected,
+                                            int samplesPerPixel) {
+    EXPECT_EQ(actual.trianglesRasterized, expected.trianglesRasterized);
+    EXPECT_EQ(actual.fragmentsShaded + actual.fragmentsHidden, expected.fragmentsShaded + expected.fragmentsHidden);
+    EXPECT_EQ(actual.fragmentsDiscarded, expected.fragmentsDiscarded);
+    EXPECT_EQ(actual.fragmentsDepthRejected, expected.fragmentsDepthRejected);
+    EXPECT_EQ(actual.samplesCovered, expected.samplesCovered);
+    if (samplesPerPixel == 1)
+        EXPECT_EQ(actual.samplesPassedDepth + actual.fragmentsHidden, expected.samplesPassedDepth + expected.fragmentsHidden);
+    else
+        EXPECT_EQ(actual.fragmentsHidden, 0u) << "surfaces are hidden at one sample per pixel only";
 }
 
 RasterStatistics expectDrawMatchesModel(RasterBackend& backend, const std::vector<ScreenTriangle>& triangles,

@@ -88,6 +88,7 @@ public:
         : discard_(std::move(discard)), keepBatches_(keepBatches) {}
 
     void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
+    bool mayDiscard() const override { return static_cast<bool>(discard_); }
 
     // (id, x, y) → how often that pixel of that triangle was shaded as a live lane.
     std::map<std::tuple<int, int, int>, int> liveLanes() const;
@@ -135,6 +136,12 @@ FrameDifference compareFrames(const Framebuffer& actual, const Framebuffer& expe
 // Every count of RasterStatistics equal (EXPECT_EQ per field, so that a failure names it);
 // the stage times are not compared.
 void expectSameStatistics(const RasterStatistics& actual, const RasterStatistics& expected);
+
+// The same, for a draw where `actual` may have hidden fragments before shading them
+// (raster_backend.hpp, frames) and `expected` shaded each: a hidden fragment counts as one
+// shaded and, at one sample per pixel, as one sample written.
+void expectSameStatisticsUpToHiddenSurfaces(const RasterStatistics& actual, const RasterStatistics& expected,
+                                            int samplesPerPixel);
 
 // Draws `triangles` with `state` and checks the whole result against the model: every
 // colour and depth sample bit for bit, the statistics, and which pixels of which triangle

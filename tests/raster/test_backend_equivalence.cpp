@@ -147,7 +147,7 @@ TEST_P(BackendEquivalence, TiledEqualsReferenceSampleForSample) {
             << ". If this cannot be bit-identical, list the case in docs/performance.md with the measured worst "
                "difference and the reason, and give it a KnownColourDifference here.";
     }
-    expectSameStatistics(tiled.counts.raster, reference.counts.raster);
+    expectSameStatisticsUpToHiddenSurfaces(tiled.counts.raster, reference.counts.raster, reference.framebuffer.samplesPerPixel());
 }
 
 // Thread counts 1, 2, 3 and 7 (more than this machine's cores, and odd, so that tiles are

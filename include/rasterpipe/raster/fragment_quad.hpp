@@ -34,11 +34,13 @@ void beginFragmentBatch(FragmentBatch& batch, const ScreenTriangle& triangle, Te
                         VaryingMask varyings);
 
 // Appends the quad whose lane 0 is pixel (quadX, quadY) (see quadOfPixel), with `liveLanes`
-// (4 bits, lane 0 in bit 0) marked live: the batch's varying slots at all four pixel centres
-// and, when texture coordinates are among them, their derivatives by the batch's rule.
-// The batch must have room (quadCount < kMaxBatchQuads).
-void appendFragmentQuad(FragmentBatch& batch, const TriangleSetup& setup, int quadX, int quadY,
-                        std::uint32_t liveLanes);
+// (4 bits, lane 0 in bit 0) marked live. The batch must have room (quadCount < kMaxBatchQuads).
+void appendFragmentQuad(FragmentBatch& batch, int quadX, int quadY, std::uint32_t liveLanes);
+
+// Fills the batch's varying slots at the four pixel centres of every quad appended and, when
+// texture coordinates are among them, their derivatives by the batch's rule: once, after the
+// last append and before shading (all lanes at once: batch_interpolation.hpp).
+void interpolateFragmentBatch(FragmentBatch& batch, const TriangleSetup& setup);
 
 // A batch of one live fragment at pixel (x, y) with the given varyings and no texture
 // derivatives (lines and points: they have no area to take derivatives over).

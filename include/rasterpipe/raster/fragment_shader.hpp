@@ -10,6 +10,8 @@
 // Implements: the batch call, the shader's statement of which varyings it reads (a back end
 // may skip interpolating the others), and FragmentInput, one lane seen on its own (what the
 // tracer prints, and what per-lane helper functions such as materialBaseColor take).
+// A shader is a pure function of its batch: shading the same lane twice, or in another batch,
+// gives the same colour (back ends rely on it to regroup fragments).
 // Does not implement: shader-computed depth, sample-rate shading, multiple render targets.
 #pragma once
 
@@ -29,6 +31,11 @@ public:
     // The varying slots this shader reads, a bit per VaryingSlot (varyings.hpp). A back end
     // may leave the other slots of a batch unset; it must interpolate these exactly.
     virtual VaryingMask varyingsRead() const { return kAllVaryings; }
+
+    // False when this shader never discards a fragment (for any input). A back end may then
+    // shade only the fragments that end up visible (hidden-surface removal, tiled_backend.cpp),
+    // which gives the same picture only for a shader without discard; so the default is true.
+    virtual bool mayDiscard() const { return true; }
 
     // Shades every lane of `batch` whose bit is set in batch.liveMask into `out` (colour per
     // lane, and out.discardMask). Lanes outside liveMask (helper lanes of a partly covered

@@ -64,6 +64,7 @@ struct RasterStatistics {
     std::uint64_t fragmentsShaded = 0;         // pixels for which the shader ran
     std::uint64_t fragmentsDiscarded = 0;      // … and discarded (alpha mask)
     std::uint64_t fragmentsDepthRejected = 0;  // covered pixels whose every covered sample failed depth
+    std::uint64_t fragmentsHidden = 0;         // passed depth, then hidden by a later fragment before shading
     std::uint64_t samplesCovered = 0;
     std::uint64_t samplesPassedDepth = 0;      // … and written
     RasterTimes times;
@@ -73,6 +74,7 @@ struct RasterStatistics {
         fragmentsShaded += o.fragmentsShaded;
         fragmentsDiscarded += o.fragmentsDiscarded;
         fragmentsDepthRejected += o.fragmentsDepthRejected;
+        fragmentsHidden += o.fragmentsHidden;
         samplesCovered += o.samplesCovered;
         samplesPassedDepth += o.samplesPassedDepth;
         times += o.times;
@@ -89,6 +91,17 @@ public:
     // (back_face_cull.hpp); every vertex lies inside the viewport up to rounding.
     virtual RasterStatistics drawTriangles(std::span<const ScreenTriangle> triangles, const DrawState& state,
                                            Framebuffer& target) = 0;
+
+    // A frame: between beginFrame and endFrame, a back end may hold draws back and merge them
+    // later (the tiled back end shades only the visible fragments of opaque draws), keeping
+    // every clause above, so that the framebuffer is complete only when endFrame returns; the
+    // shaders and triangles given must stay alive until then. Statistics of held-back draws
+    // are returned by endFrame. Outside a frame every draw is complete when it returns.
+    virtual void beginFrame(Framebuffer& target) { (void)target; }
+    virtual RasterStatistics endFrame(Framebuffer& target) {
+        (void)target;
+        return {};
+    }
     // One-pixel-wide lines: the pixel whose centre is nearest the line along the minor axis,
     // for each pixel centre crossed along the major axis (half-open at the end point).
     // Lines and points default to the shared rasterizer of line_point_rasterizer.hpp, which
