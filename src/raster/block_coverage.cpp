@@ -102,6 +102,59 @@ void RasterizeBlock(const BlockTriangle& t, const BlockQuery& q, BlockFragments&
     out.passed = passed & columnMask;
 }
 
+std::uint64_t TestAndWriteCoveredRect(const BlockTriangle& t, const CoveredRect& rect) {
+    const hn::CappedTag<double, 8> d;
+    const hn::Rebind<float, decltype(d)> df;
+    const hn::Rebind<std::uint32_t, decltype(d)> du;
+    const int lanes = static_cast<int>(hn::Lanes(d));
+    const FixedPoint2 origin = samplePosition(rect.x0, rect.y0, 0, 0);
+    double atOrigin[2];
+    for (int i = 0; i < 2; ++i) atOrigin[i] = static_cast<double>(t.setup->edges[static_cast<std::size_t>(i)].evaluate(origin));
+    const auto zero = hn::Zero(d), one = hn::Set(d, 1.0);
+    const auto inverseArea = hn::Set(d, t.inverseArea);
+    const auto depth0 = hn::Set(d, t.depth[0]), depth1 = hn::Set(d, t.depth[1]), depth2 = hn::Set(d, t.depth[2]);
+    const auto stepX0 = hn::Set(d, t.stepX[0]), stepX1 = hn::Set(d, t.stepX[1]);
+    const auto winner = hn::Set(du, rect.winner);
+    const int width = rect.x1 - rect.x0 + 1;
+    std::uint64_t passed = 0;
+    for (int r = 0; r <= rect.y1 - rect.y0; ++r) {
+        float* row = rect.depth + static_cast<std::ptrdiff_t>(rect.y0 + r) * rect.depthStride + rect.x0;
+        std::uint32_t* winnerRow = rect.winners + static_cast<std::ptrdiff_t>(r) * rect.winnerStride;
+        const double rowOffset = static_cast<double>(r);
+        const auto rowEdge0 = hn::Set(d, atOrigin[0] + rowOffset * t.stepY[0]);
+        const auto rowEdge1 = hn::Set(d, atOrigin[1] + rowOffset * t.stepY[1]);
+        int c0 = 0;
+        for (; c0 < width; c0 += lanes) {
+            // As RasterizeBlock, without the edge tests (every pixel is inside).
+            const auto column = hn::Iota(d, static_cast<double>(c0));
+            const auto l0 = hn::Mul(hn::Add(rowEdge0, hn::Mul(column, stepX0)), inverseArea);
+            const auto l1 = hn::Mul(hn::Add(rowEdge1, hn::Mul(column, stepX1)), inverseArea);
+            const auto l2 = hn::Sub(hn::Sub(one, l0), l1);
+            auto z = hn::Add(hn::Add(hn::Mul(l0, depth0), hn::Mul(l1, depth1)), hn::Mul(l2, depth2));
+            z = hn::IfThenElse(hn::Lt(z, zero), zero, z);
+            z = hn::IfThenElse(hn::Lt(one, z), one, z);
+            const auto zf = hn::DemoteTo(df, z);
+            if (c0 + lanes <= width) {
+                const auto pass = hn::Lt(zf, hn::LoadU(df, row + c0));
+                hn::BlendedStore(zf, pass, df, row + c0);
+                hn::BlendedStore(winner, hn::RebindMask(du, pass), du, winnerRow + c0);
+                passed += hn::CountTrue(df, pass);
+            } else {
+                // The last, partial vector: lane by lane, so nothing past the rectangle is touched.
+                alignas(32) float depths[8] = {};
+                hn::StoreU(zf, df, depths);
+                for (int c = 0; c < width - c0; ++c) {
+                    if (!(depths[c] < row[c0 + c])) continue;
+                    row[c0 + c] = depths[c];
+                    winnerRow[c0 + c] = rect.winner;
+                    ++passed;
+                }
+            }
+        }
+    }
+    return passed;
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace rasterpipe
 HWY_AFTER_NAMESPACE();
@@ -110,6 +163,7 @@ HWY_AFTER_NAMESPACE();
 namespace rasterpipe {
 
 HWY_EXPORT(RasterizeBlock);
+HWY_EXPORT(TestAndWriteCoveredRect);
 
 BlockTriangle::BlockTriangle(const TriangleSetup& s) : setup(&s) {
     for (std::size_t i = 0; i < 3; ++i) {
@@ -123,6 +177,10 @@ BlockTriangle::BlockTriangle(const TriangleSetup& s) : setup(&s) {
 
 void rasterizeBlock(const BlockTriangle& triangle, const BlockQuery& query, BlockFragments& out) {
     HWY_DYNAMIC_DISPATCH(RasterizeBlock)(triangle, query, out);
+}
+
+std::uint64_t testAndWriteCoveredRect(const BlockTriangle& triangle, const CoveredRect& rect) {
+    return HWY_DYNAMIC_DISPATCH(TestAndWriteCoveredRect)(triangle, rect);
 }
 
 }  // namespace rasterpipe

@@ -466,6 +466,27 @@ void TiledBackend::drawTileHidingSurfaces(int tile, std::span<const ScreenTriang
             const PixelRect box = intersect({setup.minX, setup.minY, setup.maxX, setup.maxY}, drawable);
             if (box.empty()) continue;
             const BlockTriangle blockTriangle(setup);
+            // A triangle that covers the tile's whole part of its box (a large one) in one go.
+            const BlockCoverage whole = classifyBlock(setup, box, bounds);
+            if (whole == BlockCoverage::None) continue;
+            if (whole == BlockCoverage::Full) {
+                CoveredRect rect;
+                rect.x0 = box.x0;
+                rect.y0 = box.y0;
+                rect.x1 = box.x1;
+                rect.y1 = box.y1;
+                rect.depth = target.depthSamples(0, 0);
+                rect.depthStride = target.width();
+                rect.winners = &winners[(box.y0 - tileRect.y0) * kTileSize + (box.x0 - tileRect.x0)];
+                rect.winnerStride = kTileSize;
+                rect.winner = index;
+                const std::uint64_t area = static_cast<std::uint64_t>(box.x1 - box.x0 + 1) * (box.y1 - box.y0 + 1);
+                const std::uint64_t passedHere = testAndWriteCoveredRect(blockTriangle, rect);
+                stats.samplesCovered += area;
+                stats.fragmentsDepthRejected += area - passedHere;
+                passed += passedHere;
+                continue;
+            }
             forEachBlock(setup, tileRect, box, bounds, [&](int bx, int by, const PixelRect& block, BlockCoverage coverage) {
                 BlockQuery query = blockQuery(bx, by, block, coverage, true, target);
                 query.writeDepth = true;

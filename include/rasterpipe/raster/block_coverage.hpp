@@ -66,4 +66,20 @@ struct BlockFragments {
 // Fills `out` for the pixels `query` names.
 void rasterizeBlock(const BlockTriangle& triangle, const BlockQuery& query, BlockFragments& out);
 
+// A rectangle of pixels that the triangle covers entirely (every pixel centre inside, by the
+// fill rule), for hidden-surface removal: each pixel whose depth passes the LESS test gets its
+// depth written and `winner` recorded, as with BlockQuery::writeDepth, without the per-block
+// masks. For the common case of a triangle that covers a whole tile.
+struct CoveredRect {
+    int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // pixels, inclusive, inside the image
+    float* depth = nullptr;                // the depth buffer (one sample per pixel)
+    int depthStride = 0;
+    std::uint32_t* winners = nullptr;      // winners[(y − y0) · winnerStride + (x − x0)]
+    int winnerStride = 0;
+    std::uint32_t winner = 0;
+};
+
+// Returns the number of pixels that passed.
+std::uint64_t testAndWriteCoveredRect(const BlockTriangle& triangle, const CoveredRect& rect);
+
 }  // namespace rasterpipe
