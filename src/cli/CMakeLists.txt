@@ -13,7 +13,8 @@ add_executable(rasterpipe
   command_trace.cpp
   command_stages.cpp
   command_bench.cpp
-  frame_statistics.cpp)
+  frame_statistics.cpp
+  scene_warnings.cpp)
 # No OpenImageIO here (it costs ~0.5 s of start-up, docs/performance.md, "Start-up"): `compare`, texture
 # decoding and non-PNG writes run in librasterpipe_oiio.so (src/oiio), built beside the
 # executable and loaded on first use.

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <system_error>
 
 #include <rasterpipe/io/input_error.hpp>
 #include <rasterpipe/raster/fixed_point.hpp>
@@ -21,8 +23,27 @@ const std::string& ArgumentCursor::valueFor(const std::string& option) {
     return next();
 }
 
+bool ArgumentCursor::takeInputArgument(const std::string& word, InputPolicy& input, std::optional<std::uint64_t>& maxMemory) {
+    if (word == "--allow-outside") {
+        const std::string& path = valueFor(word);
+        std::error_code error;
+        if (path.empty() || !std::filesystem::exists(path, error)) throw InputError("", word, "no such file or folder: '" + path + "'");
+        input.confinement.allowOutside.emplace_back(path);
+    } else if (word == "--max-memory") {
+        maxMemory = parseByteSize(word, valueFor(word));
+    } else {
+        return false;
+    }
+    return true;
+}
+
+MemoryBudget makeMemoryBudget(const std::optional<std::uint64_t>& maxMemory) {
+    return MemoryBudget(maxMemory.value_or(defaultMemoryLimit()));
+}
+
 bool ArgumentCursor::takeSceneArgument(const std::string& word, SceneArguments& scene) {
-    if (word == "--width") {
+    if (takeInputArgument(word, scene.gltf.input, scene.maxMemory)) {
+    } else if (word == "--width") {
         scene.size.width = parseImageDimension(word, valueFor(word));
     } else if (word == "--height") {
         scene.size.height = parseImageDimension(word, valueFor(word));

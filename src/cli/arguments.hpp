@@ -4,10 +4,13 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <rasterpipe/gltf/gltf_scene.hpp>
+#include <rasterpipe/io/memory_budget.hpp>
 #include <rasterpipe/raster/backend_factory.hpp>
 #include <rasterpipe/scene/scene_file.hpp>
 #include <rasterpipe/scene/texture.hpp>
@@ -22,13 +25,25 @@ bool wantsHelp(const std::vector<std::string>& words);
 inline constexpr int kMaxThreads = 1024;
 
 // The words every command that loads a SCENE shares: the scene itself (the one word that is
-// not an option), --width, --height, --samples (loadSceneFile's ImageSizeOverride) and, for
-// glTF files, --scene N and --camera N|NAME.
+// not an option), --width, --height, --samples (loadSceneFile's ImageSizeOverride), for
+// glTF files --scene N and --camera N|NAME, and the input policy's --allow-outside PATH
+// (into gltf.input) and --max-memory SIZE (docs/reliability.md).
 struct SceneArguments {
     std::string path;
     ImageSizeOverride size;
     GltfLoadOptions gltf;
+    std::optional<std::uint64_t> maxMemory;  // --max-memory; defaultMemoryLimit() otherwise
 };
+
+// The help text of --allow-outside and --max-memory, the same for every command.
+inline constexpr const char* kInputOptionsUsage =
+    R"(  --allow-outside PATH     let scene files name files inside PATH (a folder or a file) even
+                           though it lies outside their own folder (repeatable; by default a
+                           file may name only files in its own folder: docs/reliability.md)
+  --max-memory SIZE        refuse (exit 2) input whose loading and rendering would take more
+                           than SIZE bytes (512M, 4G, 1.5GiB; default 3/4 of the physical
+                           memory, docs/reliability.md, "Limits")
+)";
 
 class ArgumentCursor {
 public:
@@ -44,6 +59,10 @@ public:
     // Takes `word` (and the value after it) into `scene` when it is one of SceneArguments'
     // words; false for any other option. Throws for a bad value and for a second scene.
     bool takeSceneArgument(const std::string& word, SceneArguments& scene);
+
+    // --allow-outside PATH (PATH must exist) and --max-memory SIZE alone: takeSceneArgument
+    // calls it, and `render`, which parses the scene's other words itself.
+    bool takeInputArgument(const std::string& word, InputPolicy& input, std::optional<std::uint64_t>& maxMemory);
 
     // Parsers for option values; each throws an InputError naming `option`.
     static int parsePositiveInt(const std::string& option, const std::string& text);
@@ -80,5 +99,8 @@ inline constexpr const char* kBackendOptionsUsage =
 
 // Consumes `word` (and its value) when it is one of BackendOptions; false otherwise.
 bool parseBackendOption(const std::string& word, ArgumentCursor& cursor, BackendOptions& options);
+
+// The budget of a command: --max-memory when given, defaultMemoryLimit() otherwise.
+MemoryBudget makeMemoryBudget(const std::optional<std::uint64_t>& maxMemory);
 
 }  // namespace rasterpipe::cli

@@ -24,6 +24,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "frame_timing.hpp"
+#include "scene_warnings.hpp"
 
 namespace rasterpipe::cli {
 
@@ -49,8 +50,9 @@ options:
   --frames N               frames timed after the warm-up frame (default 10)
 )" + std::string(kBackendOptionsUsage) + R"(  --scene N                glTF: bench scene N instead of the default scene
   --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
-
-exit codes: 0 measured, 2 bad input, 3 internal error
+)" + std::string(kInputOptionsUsage) + R"(
+exit codes: 0 measured, 2 bad input or usage, or over a limit, 3 internal error,
+4 the OpenImageIO module is missing (README.md, "Exit codes")
 )";
 
 struct BenchOptions {
@@ -80,16 +82,19 @@ int runBench(const Arguments& args) {
     BenchOptions o = parseBenchArguments(args);
 
     auto loadStart = std::chrono::steady_clock::now();
-    const SceneArguments& s = o.bench.scene;
+    SceneArguments& s = o.bench.scene;
+    MemoryBudget budget = makeMemoryBudget(s.maxMemory);
+    s.gltf.input.memory = &budget;
     Scene scene = loadSceneFile(s.path, s.gltf, s.size);
     double loadMs = millisecondsSince(loadStart);
-    for (const std::string& warning : scene.warnings) std::cerr << "rasterpipe bench: warning: " << warning << "\n";
+    printSceneWarnings("bench", scene);
 
     ThreadLimit threadLimit(o.backend.threads);
     // One back end for every frame, as an application keeps its renderer between frames.
     std::unique_ptr<RasterBackend> backend = makeRasterBackend(o.backend.backend);
     RenderOptions renderOptions;
     renderOptions.backend = backend.get();
+    renderOptions.memory = &budget;
 
     std::uint64_t triangles = 0;
     bool first = true;
@@ -98,7 +103,10 @@ int runBench(const Arguments& args) {
         RenderResult result = renderScene(scene, renderOptions);
         // Every frame draws the same scene: a different count would mean that the loop
         // measures something other than it says.
-        if (first) triangles = result.counts.trianglesSubmitted;
+        if (first) {
+            triangles = result.counts.trianglesSubmitted;
+            printRenderWarnings("bench", scene, result.counts);
+        }
         else if (result.counts.trianglesSubmitted != triangles) throw std::logic_error("frames submitted different triangle counts");
         first = false;
     });

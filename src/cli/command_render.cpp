@@ -1,5 +1,6 @@
 // `rasterpipe render SCENE -o OUT.png [options]`: the whole pipeline, scene file to image.
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -20,6 +21,7 @@
 #include "frame_statistics.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "scene_warnings.hpp"
 
 namespace rasterpipe::cli {
 
@@ -46,11 +48,12 @@ options:
                            from each pixel's own derivatives (docs/scene-format.md)
 )" + std::string(kBackendOptionsUsage) + R"(  --scene N                glTF: render scene N instead of the default scene
   --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
-  --stats                  print the time of each stage and what each stage did with the
+)" + std::string(kInputOptionsUsage) + R"(  --stats                  print the time of each stage and what each stage did with the
                            triangles and fragments (three lines after the summary)
   -q, --quiet              print nothing on success
 
-exit codes: 0 written, 2 bad input (nothing written), 3 internal error
+exit codes: 0 written, 2 bad input or usage, or over a limit (nothing written), 3 internal
+error, 4 the OpenImageIO module is missing (README.md, "Exit codes")
 )";
 
 struct RenderCommandOptions {
@@ -62,6 +65,7 @@ struct RenderCommandOptions {
     TextureLodRule textureLod = kDefaultTextureLodRule;
     BackendOptions backend;
     GltfLoadOptions gltf;
+    std::optional<std::uint64_t> maxMemory;
     bool quiet = false;
     bool stats = false;
 };
@@ -91,6 +95,7 @@ RenderCommandOptions parseRenderArguments(const Arguments& args) {
         } else if (word == "--texture-lod") {
             o.textureLod = ArgumentCursor::parseTextureLodRule(word, cursor.valueFor(word));
         } else if (parseBackendOption(word, cursor, o.backend)) {
+        } else if (cursor.takeInputArgument(word, o.gltf.input, o.maxMemory)) {
         } else if (word == "--scene") {
             std::string text = cursor.valueFor(word);
             if (text == "0") o.gltf.sceneIndex = 0;
@@ -130,8 +135,10 @@ int runRender(const Arguments& args) {
     if (!hasExtension(outputPath, {".png"})) throw InputError(o.outputPath, "", "the output must be a .png file");
 
     auto start = std::chrono::steady_clock::now();
+    MemoryBudget budget = makeMemoryBudget(o.maxMemory);
+    o.gltf.input.memory = &budget;
     Scene scene = loadSceneFile(scenePath, o.gltf, {o.width, o.height, o.samples});
-    for (const std::string& warning : scene.warnings) std::cerr << "rasterpipe render: warning: " << warning << "\n";
+    printSceneWarnings("render", scene);
     if (o.background) scene.background = srgbToLinear(*o.background);
 
     ThreadLimit threadLimit(o.backend.threads);
@@ -140,7 +147,9 @@ int runRender(const Arguments& args) {
     renderOptions.precision = o.precision;
     renderOptions.textureLod = o.textureLod;
     renderOptions.measureTimes = o.stats;
+    renderOptions.memory = &budget;
     RenderResult result = renderScene(scene, renderOptions);
+    printRenderWarnings("render", scene, result.counts);
     bool withAlpha = scene.background.w < 1.0f;
     OutputTimes outputTimes;
     auto stageStart = StageClock::now();

@@ -13,6 +13,7 @@
 #include <rasterpipe/io/input_error.hpp>
 #include <rasterpipe/parallel/thread_limit.hpp>
 #include <rasterpipe/pipeline/render.hpp>
+#include <rasterpipe/pipeline/render_memory.hpp>
 #include <rasterpipe/raster/fixed_point.hpp>
 #include <rasterpipe/raster/sample_pattern.hpp>
 
@@ -21,12 +22,13 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "scene_warnings.hpp"
 
 namespace rasterpipe::cli {
 
 namespace {
 
-constexpr const char* kTraceUsage = R"(usage: rasterpipe trace SCENE --pixel X,Y [options]
+const std::string kTraceUsage = R"(usage: rasterpipe trace SCENE --pixel X,Y [options]
        rasterpipe trace SCENE --triangle MESH:PRIMITIVE:INDEX [options]
 
 Renders SCENE exactly as `rasterpipe render` does and reports what every stage did:
@@ -52,8 +54,10 @@ options:
                            tiled one renders the same frame, bit for bit (said on stderr)
   --threads N              as for render
   --scene N, --camera N|NAME   glTF: as for render
-
-exit codes: 0 traced, 2 bad input (a pixel outside the image, no such triangle), 3 internal error
+)" + std::string(kInputOptionsUsage) + R"(
+exit codes: 0 traced, 2 bad input or usage (a pixel outside the image, no such triangle), or
+over a limit, 3 internal error (and when the back ends disagree), 4 the OpenImageIO module is
+missing (README.md, "Exit codes")
 )";
 
 struct TraceOptions {
@@ -101,7 +105,10 @@ int runTrace(const Arguments& args) {
         }
     }
     // The same size rules as `rasterpipe render`, so a trace describes the same image.
+    MemoryBudget budget = makeMemoryBudget(o.scene.maxMemory);
+    o.scene.gltf.input.memory = &budget;
     Scene scene = loadSceneFile(o.scene.path, o.scene.gltf, o.scene.size);
+    printSceneWarnings("trace", scene);
 
     debug::TraceRequest request;
     if (o.pixel) {
@@ -122,13 +129,18 @@ int runTrace(const Arguments& args) {
     options.observer = &tracer;
     options.textureLod = o.textureLod;
     options.backend = &tracer;
+    options.memory = &budget;
     RenderResult traced = renderScene(scene, options);
+    printRenderWarnings("trace", scene, traced.counts);
     if (o.backend.backend != RasterBackendKind::Reference) {
         // The tracer steps through the reference back end; the frame the user asked about is
         // the other back end's, so check that it is the same frame, and say so.
         RenderOptions plain;
         plain.backendKind = o.backend.backend;
         plain.textureLod = o.textureLod;
+        // The traced frame stays alive beside this one.
+        budget.charge(estimateRenderMemory(scene).framebuffer, "the traced frame", scene.sourcePath, "");
+        plain.memory = &budget;
         bool identical = renderScene(scene, plain).framebuffer.identicalTo(traced.framebuffer);
         std::cerr << "rasterpipe trace: traced with the reference back end, which the tracer steps through; the "
                   << rasterBackendName(o.backend.backend) << " back end renders this frame "

@@ -2,6 +2,7 @@
 // the kinds of failure into the documented exit codes (exit_codes.hpp).
 #include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -28,13 +29,17 @@ commands:
                          compare images the way golden-image tests do (idiff's rules)
   trace SCENE --pixel X,Y | --triangle MESH:PRIMITIVE:INDEX [--json]
                          follow a pixel or a triangle through every pipeline stage
-  stages SCENE -o DIR    write one picture per space of the pipeline
+  stages SCENE -o DIR [--force]
+                         write one picture per space of the pipeline
   bench SCENE [--frames N] [--backend B] [--threads T]
                          render a scene N times and print its frame times on one line
   --version              print the version
 
-exit codes: 0 success, 1 images differ (compare), 2 bad input, 3 internal error,
-            4 the OpenImageIO module (librasterpipe_oiio.so) is missing
+every command that loads a SCENE also takes --allow-outside PATH and --max-memory SIZE
+(docs/reliability.md)
+
+exit codes: 0 success, 1 images differ (compare), 2 bad input or usage (or over a limit),
+            3 internal error, 4 the OpenImageIO module (librasterpipe_oiio.so) is missing
 run 'rasterpipe COMMAND --help' for a command's options
 )";
 
@@ -71,6 +76,12 @@ int main(int argc, char** argv) {
     } catch (const rasterpipe::OiioModuleUnavailable& error) {
         std::cerr << "rasterpipe " << command << ": " << error.what() << "\n";
         return kExitMissingModule;
+    } catch (const std::bad_alloc&) {
+        // The limits (docs/reliability.md, "Limits") are meant to refuse such input first: an
+        // allocation that fails anyway is an estimate that was wrong, a bug.
+        std::cerr << "rasterpipe " << command << ": internal error: out of memory although the input was within "
+                     "--max-memory (please report it); a lower --max-memory refuses it cleanly\n";
+        return kExitInternalError;
     } catch (const std::exception& error) {
         std::cerr << "rasterpipe " << command << ": internal error: " << error.what() << "\n";
         return kExitInternalError;

@@ -131,7 +131,7 @@ bool isUnsignedIntegerType(int componentType) {
 // or, for index accessors only (checked below), std::uint32_t.
 template <class Value>
 BasicAccessorValues<Value> readAccessorAs(const tinygltf::Model& model, int index, const std::string& file,
-                                          const std::string& usedBy) {
+                                          const std::string& usedBy, const InputPolicy& input) {
     if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
         throw InputError(file, usedBy, "accessor " + std::to_string(index) + " does not exist (the file has " +
                                            std::to_string(model.accessors.size()) + ")");
@@ -162,6 +162,11 @@ BasicAccessorValues<Value> readAccessorAs(const tinygltf::Model& model, int inde
     }
     const std::size_t elementSize = static_cast<std::size_t>(size) * static_cast<std::size_t>(out.components);
     const std::size_t valueCount = out.count * static_cast<std::size_t>(out.components);
+    // Checked before anything is allocated: an accessor without a buffer view may claim
+    // gigabytes of zeros in a few bytes of JSON.
+    input.requireMemory(multiplyBytes(valueCount, sizeof(Value)),
+                        place + " (" + std::to_string(out.count) + " elements of " + std::to_string(out.components) + " values)",
+                        file, place);
 
     if (a.bufferView >= 0) {
         ViewBytes view = checkedView(model, a.bufferView, file, place);
@@ -229,26 +234,19 @@ BasicAccessorValues<Value> readAccessorAs(const tinygltf::Model& model, int inde
         }
     }
 
-    if (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
-        for (std::size_t i = 0; i < out.values.size(); ++i) {
-            if (!std::isfinite(out.values[i])) {
-                throw InputError(file, place, "element " + std::to_string(i / out.components) + " holds " +
-                                                  (std::isnan(out.values[i]) ? "NaN" : "an infinity"));
-            }
-        }
-    }
     return out;
 }
 
 }  // namespace
 
-AccessorValues readAccessor(const tinygltf::Model& model, int index, const std::string& file, const std::string& usedBy) {
-    return readAccessorAs<double>(model, index, file, usedBy);
+AccessorValues readAccessor(const tinygltf::Model& model, int index, const std::string& file, const std::string& usedBy,
+                            const InputPolicy& input) {
+    return readAccessorAs<double>(model, index, file, usedBy, input);
 }
 
 IndexAccessorValues readIndexAccessor(const tinygltf::Model& model, int index, const std::string& file,
-                                      const std::string& usedBy) {
-    return readAccessorAs<std::uint32_t>(model, index, file, usedBy);
+                                      const std::string& usedBy, const InputPolicy& input) {
+    return readAccessorAs<std::uint32_t>(model, index, file, usedBy, input);
 }
 
 }  // namespace rasterpipe::gltf

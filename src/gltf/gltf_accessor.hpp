@@ -6,8 +6,9 @@
 // Implements: all seven component types (BYTE … FLOAT, the spec's six plus nothing else),
 // normalized integers, interleaved buffer views (byteStride), accessors without a buffer view
 // (zeros), sparse substitution, and the checks that keep every read inside its buffer:
-// accessor and view ranges, strides, alignment, sparse index order and range, non-finite
-// floats, absurd counts.
+// accessor and view ranges, strides, alignment, sparse index order and range, absurd counts,
+// and the memory the values take (checked against the budget before they are allocated).
+// Non-finite floats are returned as they are: the mesh reader drops the vertices that hold them.
 // Does not implement: MAT2/MAT3/MAT4 accessors (only skins use them; rasterpipe ignores skins).
 #pragma once
 
@@ -15,6 +16,8 @@
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include <rasterpipe/io/input_policy.hpp>
 
 namespace tinygltf {
 class Model;
@@ -41,13 +44,13 @@ using IndexAccessorValues = BasicAccessorValues<std::uint32_t>;
 // Reads accessors[index]. `file` and `usedBy` (e.g. "meshes[2].primitives[0].attributes.POSITION")
 // name the place in InputError messages. Throws InputError for anything out of range.
 AccessorValues readAccessor(const tinygltf::Model& model, int index, const std::string& file,
-                            const std::string& usedBy);
+                            const std::string& usedBy, const InputPolicy& input = {});
 
 // The same for a primitive's indices (§3.7.2.1): throws InputError, naming `usedBy`, unless
 // the accessor is SCALAR UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT, whose values 32-bit
 // unsigned integers hold exactly.
 IndexAccessorValues readIndexAccessor(const tinygltf::Model& model, int index, const std::string& file,
-                                      const std::string& usedBy);
+                                      const std::string& usedBy, const InputPolicy& input = {});
 
 // The number of components of a TINYGLTF_TYPE_* (1 … 4; 0 for matrices and unknown types).
 int componentsOfType(int type);

@@ -6,10 +6,57 @@
 #include <tiny_gltf.h>
 
 #include <rasterpipe/image/png_reader.hpp>
+#include <rasterpipe/io/input_error.hpp>
 #include <rasterpipe/image/srgb.hpp>
 #include <rasterpipe/oiio/oiio_module.hpp>
 
 namespace rasterpipe::gltf {
+
+namespace {
+
+std::uint32_t bigEndian32(const unsigned char* p) {
+    return static_cast<std::uint32_t>(p[0]) << 24 | static_cast<std::uint32_t>(p[1]) << 16 | static_cast<std::uint32_t>(p[2]) << 8 | p[3];
+}
+
+}  // namespace
+
+bool imageDimensionsFromHeader(const unsigned char* bytes, std::size_t size, int& width, int& height) {
+    // PNG (ISO/IEC 15948 §5.2, §11.2.2): the signature, then IHDR with width and height.
+    if (isPngSignature(bytes, size)) {
+        if (size < 24 || std::string(reinterpret_cast<const char*>(bytes + 12), 4) != "IHDR") return false;
+        std::uint32_t w = bigEndian32(bytes + 16), h = bigEndian32(bytes + 20);
+        width = static_cast<int>(std::min<std::uint32_t>(w, 1u << 30));
+        height = static_cast<int>(std::min<std::uint32_t>(h, 1u << 30));
+        return true;
+    }
+    // JPEG (ITU T.81 §B.1.1): SOI, then marker segments up to a start of frame (SOF0–SOF15
+    // but DHT C4, JPG C8 and DAC CC), whose payload is precision, height, width.
+    if (size < 4 || bytes[0] != 0xFF || bytes[1] != 0xD8) return false;
+    std::size_t i = 2;
+    while (i + 4 <= size) {
+        if (bytes[i] != 0xFF) return false;
+        const unsigned char marker = bytes[i + 1];
+        if (marker == 0xFF) {  // fill byte
+            ++i;
+            continue;
+        }
+        const std::size_t length = static_cast<std::size_t>(bytes[i + 2]) << 8 | bytes[i + 3];
+        if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC) {
+            if (i + 9 > size) return false;
+            height = static_cast<int>(bytes[i + 5]) << 8 | bytes[i + 6];
+            width = static_cast<int>(bytes[i + 7]) << 8 | bytes[i + 8];
+            return true;
+        }
+        if (length < 2) return false;
+        i += 2 + length;
+    }
+    return false;
+}
+
+std::uint64_t textureBytes(int width, int height) {
+    std::uint64_t level0 = multiplyBytes(multiplyBytes(static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height)), sizeof(Vec4f));
+    return addBytes(level0, level0 / 3);
+}
 
 DecodedImage decodeImageBytes(const unsigned char* bytes, std::size_t size) {
     if (isPngSignature(bytes, size)) return decodePngBytes(bytes, size);
@@ -81,15 +128,38 @@ bool ImageDecoder::hook(tinygltf::Image* image, int imageIndex, std::string*, st
     return true;
 }
 
+void ImageDecoder::checkTextureSize(int imageIndex, int width, int height) const {
+    const std::string place = "images[" + std::to_string(imageIndex) + "]";
+    if (width > kMaxTextureDimension || height > kMaxTextureDimension) {
+        throw InputError(file_, place, "the image is " + std::to_string(width) + " × " + std::to_string(height) +
+                                           " texels; textures may be at most " + std::to_string(kMaxTextureDimension) +
+                                           " a side (a fixed limit, docs/reliability.md, \"Limits\")");
+    }
+    // Kept: the texture and its mip chain; for a moment besides: the decoded channels (at most
+    // four floats a texel).
+    const std::uint64_t kept = textureBytes(width, height);
+    const std::uint64_t decoding = multiplyBytes(multiplyBytes(static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height)), 4 * sizeof(float));
+    input_.requireMemory(addBytes(kept, decoding), place + " (" + std::to_string(width) + " × " + std::to_string(height) + " texels, decoded)", file_, place);
+    input_.chargeMemory(kept, place + " (" + std::to_string(width) + " × " + std::to_string(height) + " texels)", file_, place);
+}
+
 void ImageDecoder::decode(int imageIndex, const std::string& name, const unsigned char* bytes, std::size_t size) {
-    if (moduleUnavailable_) return;
+    if (moduleUnavailable_ || overLimit_) return;
     try {
+        int width = 0, height = 0;
+        bool sized = imageDimensionsFromHeader(bytes, size, width, height);
+        if (sized) checkTextureSize(imageIndex, width, height);
+        DecodedImage decoded = decodeImageBytes(bytes, size);
+        if (!sized) checkTextureSize(imageIndex, decoded.width, decoded.height);
         auto texture = std::make_shared<Texture>();
         texture->name = name;
         // Every texture rasterpipe samples (base colour, emissive) is sRGB-encoded (§3.9.2, §3.9.3).
-        texture->levels.push_back(textureLevelFrom(decodeImageBytes(bytes, size), true));
+        texture->levels.push_back(textureLevelFrom(decoded, true));
         buildMipChain(*texture);
         textures_[imageIndex] = std::move(texture);
+    } catch (const InputError&) {
+        // A limit: the whole file is refused, after tinygltf has returned.
+        overLimit_ = std::current_exception();
     } catch (const OiioModuleUnavailable&) {
         // Not a fault of this image, and not a warning: rasterpipe is installed incompletely.
         // Kept until finish(), so that it does not unwind through tinygltf's frames.
@@ -127,6 +197,7 @@ void ImageDecoder::finish(const tinygltf::Model& model) {
             failures_[index] = "the image has no data";
         }
     }
+    if (overLimit_) std::rethrow_exception(overLimit_);
     if (moduleUnavailable_) std::rethrow_exception(moduleUnavailable_);
 }
 

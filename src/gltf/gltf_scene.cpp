@@ -12,9 +12,11 @@
 #include <rasterpipe/io/input_error.hpp>
 #include <rasterpipe/math/transforms.hpp>
 
+#include "gltf_document_checks.hpp"
 #include "gltf_geometry.hpp"
 #include "gltf_images.hpp"
 #include "gltf_materials.hpp"
+#include "gltf_source.hpp"
 
 namespace rasterpipe {
 
@@ -30,6 +32,10 @@ const char* const kSupportedExtensions[] = {
 
 // More vertices than this across one scene is an absurd count (several GB of vertices).
 constexpr std::size_t kMaxSceneVertices = std::size_t{1} << 27;
+
+// Deeper node hierarchies than this are refused (docs/reliability.md, "Limits"): the walk
+// below does not recurse, but nothing authored is this deep.
+constexpr std::size_t kMaxNodeDepth = 1024;
 
 // The automatic camera's vertical field of view.
 constexpr double kAutoCameraFovYDegrees = 40.0;
@@ -161,19 +167,30 @@ Light lightFrom(const tinygltf::Model& model, int index, const Mat4d& world, con
     return light;
 }
 
-tinygltf::Model loadModel(const std::filesystem::path& path, ImageDecoder& images, std::vector<std::string>& warnings) {
+bool isSupportedExtension(const std::string& name) {
+    return std::find(std::begin(kSupportedExtensions), std::end(kSupportedExtensions), name) != std::end(kSupportedExtensions);
+}
+
+tinygltf::Model loadModel(const std::filesystem::path& path, ImageDecoder& images, const InputPolicy& policy,
+                          std::vector<std::string>& warnings) {
     const std::string file = path.string();
-    std::error_code error;
-    if (!std::filesystem::exists(path, error)) throw InputError(file, "", "no such file");
-    if (std::filesystem::is_directory(path, error)) throw InputError(file, "", "is a directory, not a file");
+    // The file is read, and its JSON vetted, before tinygltf sees it (gltf_source.hpp,
+    // gltf_document_checks.hpp); every file it names is read through GltfFileAccess.
+    gltf::GltfSource source = gltf::readGltfSource(path, policy, warnings);
+    gltf::checkGltfDocument(source.json, path, policy);
     tinygltf::TinyGLTF loader;
+    gltf::GltfFileAccess files(path, policy);
+    files.install(loader);
     images.install(loader);
     tinygltf::Model model;
     std::string err, warn;
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    bool ok = ext == ".glb" ? loader.LoadBinaryFromFile(&model, &err, &warn, file)
-                            : loader.LoadASCIIFromFile(&model, &err, &warn, file);
+    // The base folder is empty: the callbacks resolve every URI relative to the glTF file.
+    bool ok = source.binary
+                  ? loader.LoadBinaryFromMemory(&model, &err, &warn, source.bytes.data(),
+                                                static_cast<unsigned int>(source.bytes.size()), "")
+                  : loader.LoadASCIIFromString(&model, &err, &warn, source.json.data(),
+                                               static_cast<unsigned int>(source.json.size()), "");
+    files.rethrowRefusal();
     auto trim = [](std::string s) {
         while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
         for (char& c : s)
@@ -185,11 +202,18 @@ tinygltf::Model loadModel(const std::filesystem::path& path, ImageDecoder& image
     if (!warn.empty()) warnings.push_back(file + ": tinygltf: " + trim(warn));
     for (std::size_t i = 0; i < model.extensionsRequired.size(); ++i) {
         const std::string& name = model.extensionsRequired[i];
-        bool supported = std::find(std::begin(kSupportedExtensions), std::end(kSupportedExtensions), name) !=
-                         std::end(kSupportedExtensions);
-        if (!supported) {
+        if (!isSupportedExtension(name)) {
             throw InputError(file, indexPlace("extensionsRequired", i),
                              "the file requires the extension " + name + ", which rasterpipe does not implement");
+        }
+    }
+    // An extension used but not required is one the file renders without (glTF 2.0 §3.12),
+    // but not as its author saw it: say so, once per extension.
+    for (std::size_t i = 0; i < model.extensionsUsed.size(); ++i) {
+        const std::string& name = model.extensionsUsed[i];
+        if (!isSupportedExtension(name)) {
+            warnings.push_back(file + ": " + indexPlace("extensionsUsed", i) + ": the extension " + name +
+                               " is not implemented; the file is rendered without it");
         }
     }
     return model;
@@ -197,11 +221,11 @@ tinygltf::Model loadModel(const std::filesystem::path& path, ImageDecoder& image
 
 }  // namespace
 
-GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int> sceneIndex) {
+GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int> sceneIndex, const InputPolicy& input) {
     const std::string file = path.string();
     GltfContent content;
-    ImageDecoder images(file);
-    tinygltf::Model model = loadModel(path, images, content.warnings);
+    ImageDecoder images(file, input);
+    tinygltf::Model model = loadModel(path, images, input, content.warnings);
 
     // The roots: the chosen scene's nodes; without any scene, every node without a parent.
     std::vector<int> roots;
@@ -235,13 +259,15 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
     std::map<std::pair<int, int>, std::shared_ptr<const ObjectSpaceMesh>> meshes;
     std::map<int, Material> materials;
     std::size_t totalVertices = 0;
+    gltf::NonFiniteTally nonFinite;
     struct Pending {
         int node;
         Mat4d parentToWorld;
         std::string reachedFrom;
+        std::size_t depth;
     };
     std::vector<Pending> stack;
-    for (std::size_t i = roots.size(); i-- > 0;) stack.push_back({roots[i], Mat4d::identity(), "scenes[" + std::to_string(chosen) + "].nodes[" + std::to_string(i) + "]"});
+    for (std::size_t i = roots.size(); i-- > 0;) stack.push_back({roots[i], Mat4d::identity(), "scenes[" + std::to_string(chosen) + "].nodes[" + std::to_string(i) + "]", 1});
     while (!stack.empty()) {
         Pending item = std::move(stack.back());
         stack.pop_back();
@@ -255,8 +281,17 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
                                               "): the node hierarchy has a cycle or a node with two parents (§3.5.3)");
         }
         visited[n] = true;
+        if (item.depth > kMaxNodeDepth) {
+            throw InputError(file, place, "the node hierarchy is more than " + std::to_string(kMaxNodeDepth) +
+                                              " levels deep (a fixed limit, docs/reliability.md, \"Limits\")");
+        }
         const tinygltf::Node& node = model.nodes[n];
         const Mat4d world = item.parentToWorld * localTransform(node, file, place);
+        if (!world.isFinite()) {
+            content.warnings.push_back(file + ": " + place + ": its world transform overflows (not finite after "
+                                       "concatenating its ancestors' transforms); the node and its children are not drawn");
+            continue;
+        }
         if (node.skin >= 0) {
             content.warnings.push_back(file + ": " + place + ": skinning is not implemented; the mesh is drawn in its bind pose");
         }
@@ -277,9 +312,8 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
                     auto key = std::make_pair(node.mesh, static_cast<int>(p));
                     auto it = meshes.find(key);
                     if (it == meshes.end()) {
-                        std::string warning;
-                        auto read = gltf::readPrimitive(model, mesh.primitives[p], file, primitivePlace, warning);
-                        if (!warning.empty()) content.warnings.push_back(warning);
+                        auto read = gltf::readPrimitive(model, mesh.primitives[p], file, primitivePlace, input, content.warnings,
+                                                        nonFinite);
                         if (read) {
                             read->name = mesh.name.empty() ? primitivePlace : mesh.name;
                             totalVertices += read->vertices.size();
@@ -330,9 +364,10 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
             content.lights.push_back(lightFrom(model, light->second.Get("light").Get<int>(), world, file, lightPlace, content.warnings));
         }
         for (std::size_t c = node.children.size(); c-- > 0;) {
-            stack.push_back({node.children[c], world, place + ".children[" + std::to_string(c) + "]"});
+            stack.push_back({node.children[c], world, place + ".children[" + std::to_string(c) + "]", item.depth + 1});
         }
     }
+    if (nonFinite.vertices > 0) content.warnings.push_back(nonFinite.warning(file));
     return content;
 }
 
@@ -370,7 +405,7 @@ Camera frameBoundingSphere(const std::vector<MeshInstance>& instances, double as
 
 Scene loadGltfScene(const std::filesystem::path& path, const GltfLoadOptions& options) {
     const std::string file = path.string();
-    GltfContent content = loadGltfContent(path, options.sceneIndex);
+    GltfContent content = loadGltfContent(path, options.sceneIndex, options.input);
     Scene scene;
     scene.sourcePath = file;
     scene.instances = std::move(content.instances);

@@ -10,6 +10,7 @@ add_library(rasterpipe_pipeline STATIC
   primitive_assembly.cpp
   back_face_cull.cpp
   render.cpp
+  render_memory.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/sample_pattern.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/triangle_setup.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/fragment_batch.cpp
@@ -24,4 +25,4 @@ add_library(rasterpipe_pipeline STATIC
   ${PROJECT_SOURCE_DIR}/shaders-cpu/unlit_shader.cpp
   ${PROJECT_SOURCE_DIR}/shaders-cpu/lambert_shader.cpp)
 target_include_directories(rasterpipe_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rasterpipe_pipeline PUBLIC rasterpipe_math rasterpipe_image rasterpipe_parallel PRIVATE rasterpipe_warnings)
+target_link_libraries(rasterpipe_pipeline PUBLIC rasterpipe_math rasterpipe_image rasterpipe_parallel rasterpipe_io PRIVATE rasterpipe_warnings)

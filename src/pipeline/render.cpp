@@ -1,16 +1,19 @@
 #include <rasterpipe/pipeline/render.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
 #include <rasterpipe/pipeline/back_face_cull.hpp>
 #include <rasterpipe/pipeline/clip_to_frustum.hpp>
 #include <rasterpipe/pipeline/eye_to_clip.hpp>
+#include <rasterpipe/pipeline/finite_guard.hpp>
 #include <rasterpipe/pipeline/ndc_to_screen.hpp>
 #include <rasterpipe/pipeline/perspective_divide.hpp>
 #include <rasterpipe/pipeline/pipeline_observer.hpp>
 #include <rasterpipe/pipeline/primitive_assembly.hpp>
+#include <rasterpipe/pipeline/render_memory.hpp>
 #include <rasterpipe/pipeline/world_to_eye.hpp>
 #include <rasterpipe/raster/stage_clock.hpp>
 #include <rasterpipe/parallel/parallel_for.hpp>
@@ -59,6 +62,10 @@ void triangleStagesOf(std::size_t i, const ObjectSpaceMesh& mesh, const ClipSpac
                       PipelineObserver* observer) {
     ++counts.trianglesSubmitted;
     ClipSpaceTriangle triangle = assembleClipSpaceTriangle(clip, mesh.indices, i);
+    if (!isFiniteVertex(triangle.vertices[0]) || !isFiniteVertex(triangle.vertices[1]) || !isFiniteVertex(triangle.vertices[2])) {
+        ++counts.primitivesNonFinite;  // finite_guard.hpp: never clipped, never rasterized
+        return;
+    }
     ClippedPolygon clipped = clipToFrustum(triangle);
     if (observer) observer->onTriangleClipped(static_cast<std::uint32_t>(i), triangle, clipped);
     if (clipped.triviallyRejected) ++counts.trianglesTriviallyRejected;
@@ -70,6 +77,12 @@ void triangleStagesOf(std::size_t i, const ObjectSpaceMesh& mesh, const ClipSpac
     }
     NdcPolygon ndc = divideByW(clipped);
     ScreenPolygon screen = mapNdcToScreen(ndc, viewport);
+    for (int k = 0; k < screen.count; ++k) {
+        if (!isFiniteScreenVertex(screen.vertices[static_cast<std::size_t>(k)])) {
+            ++counts.primitivesNonFinite;
+            return;
+        }
+    }
     if (observer) observer->onTriangleProjected(static_cast<std::uint32_t>(i), ndc, screen);
     std::array<ScreenTriangle, kMaxPolygonTriangles> pieces;
     int n = triangulatePolygon(screen, pieces);
@@ -134,9 +147,13 @@ void triangleStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, cons
 }
 
 void lineStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Viewport& viewport,
-                std::vector<ScreenLine>& out, PipelineObserver* observer) {
+                std::vector<ScreenLine>& out, PipelineCounts& counts, PipelineObserver* observer) {
     for (std::size_t i = 0; i + 1 < mesh.indices.size(); i += 2) {
         ClipSpaceLine line{{clip.vertices.at(mesh.indices[i]), clip.vertices.at(mesh.indices[i + 1])}};
+        if (!isFiniteVertex(line.vertices[0]) || !isFiniteVertex(line.vertices[1])) {
+            ++counts.primitivesNonFinite;
+            continue;
+        }
         ClippedLine clipped = clipLineToFrustum(line);
         if (observer) observer->onLineClipped(static_cast<std::uint32_t>(i / 2), line, clipped);
         if (!clipped.visible) continue;
@@ -146,19 +163,32 @@ void lineStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Vi
             NdcVertex ndc{p.xyz() / p.w, 1.0 / p.w, clipped.vertices[k].varyings};
             s.vertices[k] = mapNdcVertexToScreen(ndc, viewport);
         }
+        if (!isFiniteScreenVertex(s.vertices[0]) || !isFiniteScreenVertex(s.vertices[1])) {
+            ++counts.primitivesNonFinite;
+            continue;
+        }
         out.push_back(s);
     }
 }
 
 void pointStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Viewport& viewport,
-                 std::vector<ScreenVertex>& out, PipelineObserver* observer) {
+                 std::vector<ScreenVertex>& out, PipelineCounts& counts, PipelineObserver* observer) {
     for (std::size_t i = 0; i < mesh.indices.size(); ++i) {
         const ClipSpaceVertex& v = clip.vertices.at(mesh.indices[i]);
+        if (!isFiniteVertex(v)) {
+            ++counts.primitivesNonFinite;
+            continue;
+        }
         bool inside = isPointInsideFrustum(v);
         if (observer) observer->onPointTested(static_cast<std::uint32_t>(i), v, inside);
         if (!inside) continue;
         NdcVertex ndc{v.position.xyz() / v.position.w, 1.0 / v.position.w, v.varyings};
-        out.push_back(mapNdcVertexToScreen(ndc, viewport));
+        ScreenVertex screen = mapNdcVertexToScreen(ndc, viewport);
+        if (!isFiniteScreenVertex(screen)) {
+            ++counts.primitivesNonFinite;
+            continue;
+        }
+        out.push_back(screen);
     }
 }
 
@@ -187,6 +217,7 @@ PipelineCounts& PipelineCounts::addFrontEnd(const PipelineCounts& o) {
     piecesBackFacing += o.piecesBackFacing;
     piecesDegenerate += o.piecesDegenerate;
     screenTrianglesDrawn += o.screenTrianglesDrawn;
+    primitivesNonFinite += o.primitivesNonFinite;
     return *this;
 }
 
@@ -203,6 +234,7 @@ std::vector<Light> defaultLights(const Camera& camera) {
 }
 
 RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
+    if (options.memory) requireRenderMemory(scene, *options.memory);
     std::unique_ptr<RasterBackend> ownBackend;
     RasterBackend* backend = options.backend;
     if (!backend) {
@@ -224,7 +256,9 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
     for (const MeshInstance& instance : scene.instances) {
         if (!instance.mesh) continue;
         if (instance.material.alphaMode == AlphaMode::Blend) {
-            blended.emplace_back(eyeDepthOfCentre(instance, worldToEye), &instance);
+            // A NaN key would break the sort's ordering: such an instance sorts as if at the eye.
+            const double depth = eyeDepthOfCentre(instance, worldToEye);
+            blended.emplace_back(std::isnan(depth) ? 0.0 : depth, &instance);
         } else {
             order.push_back(&instance);
         }
@@ -266,12 +300,12 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
                 break;
             case Topology::Lines:
                 lines.clear();
-                lineStages(mesh, clip, viewport, lines, observer);
+                lineStages(mesh, clip, viewport, lines, result.counts, observer);
                 result.counts.raster += backend->drawLines(lines, state, result.framebuffer);
                 break;
             case Topology::Points:
                 points.clear();
-                pointStages(mesh, clip, viewport, points, observer);
+                pointStages(mesh, clip, viewport, points, result.counts, observer);
                 result.counts.raster += backend->drawPoints(points, state, result.framebuffer);
                 break;
         }

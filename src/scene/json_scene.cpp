@@ -8,7 +8,9 @@
 
 #include <rasterpipe/gltf/gltf_scene.hpp>
 #include <rasterpipe/image/color.hpp>
+#include <rasterpipe/io/file_confinement.hpp>
 #include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/io/json_nesting.hpp>
 #include <rasterpipe/math/angles.hpp>
 #include <rasterpipe/math/transforms.hpp>
 #include <rasterpipe/orientation/spec.hpp>
@@ -251,16 +253,22 @@ MeshInstance readPrimitiveObject(const JsonReader& node, bool leftHanded, double
 // is right-handed, is first mirrored into left-handed coordinates (world = S·T·S·U·glTF),
 // so it looks as authored and only its placement follows the scene's handedness.
 void readGltfObject(const JsonReader& node, bool leftHanded, double sceneUnit, const std::string& sceneFile,
-                    Scene& scene) {
+                    const InputPolicy& input, Scene& scene) {
     node.rejectUnknownKeys({"name", "gltf", "scene", "units", "transform"});
     JsonReader file = node.child("gltf");
-    std::filesystem::path path = file.string();
-    if (path.is_relative()) path = std::filesystem::path(sceneFile).parent_path() / path;
+    std::string scheme;
+    if (hasUriScheme(file.string(), &scheme)) {
+        file.fail("'" + file.string() + "' is refused: \"gltf\" is a path relative to the scene file, not a URI with a scheme (" +
+                  scheme + ":)");
+    }
+    // The included file must lie in the scene file's folder (io/file_confinement.hpp).
+    std::filesystem::path path =
+        resolveConfinedReference(file.string(), ReferenceSyntax::Path, sceneFile, input.confinement, file.path());
     std::optional<int> sceneIndex;
     if (node.has("scene")) sceneIndex = node.child("scene").integerInRange(0, 1 << 30);
     GltfContent content;
     try {
-        content = loadGltfContent(path, sceneIndex);
+        content = loadGltfContent(path, sceneIndex, input);
     } catch (const InputError& error) {
         // Name both places: the JSON key that included the file and the element inside it.
         file.fail(error.what());
@@ -273,6 +281,12 @@ void readGltfObject(const JsonReader& node, bool leftHanded, double sceneUnit, c
     for (MeshInstance& instance : content.instances) {
         instance.modelToWorld = toScene * instance.modelToWorld;
         instance.name = name + "/" + instance.name;
+        if (!instance.modelToWorld.isFinite()) {
+            scene.warnings.push_back(sceneFile + ": " + node.path() + ": " + instance.name +
+                                     ": its transform overflows (not finite after concatenating the scene's placement, "
+                                     "units and the glTF hierarchy); it is not drawn");
+            continue;
+        }
         scene.instances.push_back(std::move(instance));
     }
     for (Light& light : content.lights) {
@@ -285,10 +299,13 @@ void readGltfObject(const JsonReader& node, bool leftHanded, double sceneUnit, c
 
 }  // namespace
 
-std::string readTextFile(const std::filesystem::path& path) {
+std::string readTextFile(const std::filesystem::path& path, const InputPolicy& input) {
     std::error_code error;
     if (!std::filesystem::exists(path, error)) throw InputError(path.string(), "", "no such file");
     if (std::filesystem::is_directory(path, error)) throw InputError(path.string(), "", "is a directory, not a file");
+    const std::uintmax_t size = std::filesystem::file_size(path, error);
+    // The text, and the parse tree a few times its size (an estimate).
+    if (!error) input.requireMemory(multiplyBytes(size, 5), "reading and parsing the file", path.string(), "");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path.string(), "", "cannot open the file for reading");
     std::ostringstream content;
@@ -297,9 +314,12 @@ std::string readTextFile(const std::filesystem::path& path) {
     return content.str();
 }
 
-Scene loadJsonScene(const std::filesystem::path& path) { return parseJsonScene(readTextFile(path), path.string()); }
+Scene loadJsonScene(const std::filesystem::path& path, const InputPolicy& input) {
+    return parseJsonScene(readTextFile(path, input), path.string(), input);
+}
 
-Scene parseJsonScene(const std::string& text, const std::string& fileName) {
+Scene parseJsonScene(const std::string& text, const std::string& fileName, const InputPolicy& input) {
+    checkJsonNesting(text, fileName);
     nlohmann::json document = JsonReader::parseDocument(text, fileName);
     JsonReader root(document, fileName, "");
     root.requireObject();
@@ -342,7 +362,7 @@ Scene parseJsonScene(const std::string& text, const std::string& fileName) {
             object.requireObject();
             if (object.has("gltf")) {
                 if (object.has("primitive")) object.fail("give either \"primitive\" or \"gltf\", not both");
-                readGltfObject(object, leftHanded, sceneUnit, fileName, scene);
+                readGltfObject(object, leftHanded, sceneUnit, fileName, input, scene);
             } else {
                 scene.instances.push_back(readPrimitiveObject(object, leftHanded, sceneUnit));
             }

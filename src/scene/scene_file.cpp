@@ -23,7 +23,7 @@ Scene loadSceneFile(const std::filesystem::path& path, const GltfLoadOptions& gl
     if (hasExtension(path, {".gltf", ".glb"})) return loadGltfScene(path, gltf);
     if (hasExtension(path, {".json"})) {
         if (gltf.sceneIndex || gltf.camera) throw InputError(path.string(), "", "--scene and --camera are for glTF files");
-        return loadJsonScene(path);
+        return loadJsonScene(path, gltf.input);
     }
     throw InputError(path.string(), "", "unknown scene type: expected .json, .gltf or .glb");
 }

@@ -45,7 +45,7 @@ rasterpipe_add_golden_test(NAME gltf_minification_pixel_lod SCENE scenes/gltf/mi
   RENDER_ARGS ${gltf_small} --texture-lod pixel)
 rasterpipe_add_golden_test(NAME gltf_blender_like SCENE scenes/gltf/blender_like.glb RENDER_ARGS ${gltf_small})
 rasterpipe_add_golden_test(NAME gltf_auto_camera SCENE scenes/gltf/blender_like.glb RENDER_ARGS ${gltf_small} --scene 1)
-rasterpipe_add_golden_test(NAME json_gltf_include SCENE scenes/json/gltf_include.json)
+rasterpipe_add_golden_test(NAME json_gltf_include SCENE scenes/gltf/gltf_include.json)
 rasterpipe_add_golden_test(NAME json_handedness_left SCENE scenes/json/handedness_left.json)
 rasterpipe_add_golden_test(NAME gltf_large_world_float SCENE scenes/gltf/large_world_far.gltf
   RENDER_ARGS ${gltf_small} --precision float)
@@ -107,7 +107,7 @@ endif()
 # scenes the loader rejects are invalid (tools/check-scene-schema, standard-library Python).
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_FOUND)
-  file(GLOB gltf_valid_scenes ${PROJECT_SOURCE_DIR}/scenes/*.json ${PROJECT_SOURCE_DIR}/scenes/json/*.json
+  file(GLOB gltf_valid_scenes ${PROJECT_SOURCE_DIR}/scenes/*.json ${PROJECT_SOURCE_DIR}/scenes/json/*.json ${PROJECT_SOURCE_DIR}/scenes/gltf/*.json
     ${PROJECT_SOURCE_DIR}/scenes/tests/*.json)
   file(GLOB gltf_invalid_scenes ${CMAKE_CURRENT_SOURCE_DIR}/invalid_scenes/*.json)
   add_test(NAME gltf.scene_schema.valid

@@ -44,7 +44,7 @@ TEST(JsonSceneFormat, LeftHandedSceneRendersAsItsMirroredRightHandedTwin) {
 }
 
 TEST(JsonSceneFormat, GltfIncludesAreScaledFromMetresIntoSceneUnits) {
-    Scene scene = loadJsonScene(kDir + "gltf_include.json");
+    Scene scene = loadJsonScene(std::string(RASTERPIPE_SOURCE_DIR) + "/scenes/gltf/gltf_include.json");
     // unlit.gltf has 4 instances, hierarchy 5, lights 3; then the floor.
     ASSERT_EQ(scene.instances.size(), 13u);
     // Scene in centimetres: 1 m of the glTF is 100 units, times the include's scale 0.5.

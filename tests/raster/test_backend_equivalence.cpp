@@ -109,7 +109,7 @@ const SceneCase kCases[] = {
     {.name = "gltf_blender_like", .scene = "scenes/gltf/blender_like.glb", .width = 160, .height = 120, .samples = 1},
     {.name = "gltf_auto_camera", .scene = "scenes/gltf/blender_like.glb", .width = 160, .height = 120, .samples = 1,
      .gltf = {.sceneIndex = 1, .camera = std::nullopt}},
-    {.name = "json_gltf_include", .scene = "scenes/json/gltf_include.json"},
+    {.name = "json_gltf_include", .scene = "scenes/gltf/gltf_include.json"},
     {.name = "json_handedness_left", .scene = "scenes/json/handedness_left.json"},
     {.name = "translucent_overlap", .scene = kTranslucentScene},
     {.name = "translucent_overlap_4_samples", .scene = kTranslucentScene, .samples = 4},

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include <rasterpipe/io/input_policy.hpp>
 #include <rasterpipe/scene/scene.hpp>
 
 namespace rasterpipe {
@@ -25,6 +26,7 @@ namespace rasterpipe {
 struct GltfLoadOptions {
     std::optional<int> sceneIndex;       // --scene N; the file's default scene otherwise
     std::optional<std::string> camera;   // --camera N|NAME; the first camera in node order otherwise
+    InputPolicy input{};                 // --allow-outside, --max-memory (docs/reliability.md)
 };
 
 // A camera as a node of the scene instantiates it.
@@ -44,8 +46,10 @@ struct GltfContent {
 };
 
 // Loads the scene `sceneIndex` (the default scene when absent). Throws InputError naming
-// the file and the element (`meshes[2].primitives[0]`); never reads outside a buffer.
-GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int> sceneIndex = std::nullopt);
+// the file and the element (`meshes[2].primitives[0]`); never reads outside a buffer, and
+// reads only the files `input` allows (docs/reliability.md, "Confinement").
+GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int> sceneIndex = std::nullopt,
+                            const InputPolicy& input = {});
 
 // Throws InputError naming the file and the element (`meshes[2].primitives[0]`).
 Scene loadGltfScene(const std::filesystem::path& path, const GltfLoadOptions& options = {});

@@ -13,6 +13,8 @@
 // Does not implement: decomposition into TRS (the glTF loader composes, it never decomposes).
 #pragma once
 
+#include <cmath>
+
 #include <rasterpipe/math/mat3.hpp>
 #include <rasterpipe/math/vec.hpp>
 
@@ -72,6 +74,14 @@ struct Mat4 {
     // True when the bottom row is (0 0 0 1): the TM is affine and points keep w = 1.
     constexpr bool isAffine() const {
         return m[3][0] == T(0) && m[3][1] == T(0) && m[3][2] == T(0) && m[3][3] == T(1);
+    }
+
+    // True when no element is NaN or infinite: a TM composed from finite ones can overflow.
+    bool isFinite() const {
+        for (const auto& row : m)
+            for (T v : row)
+                if (!std::isfinite(v)) return false;
+        return true;
     }
 
     constexpr T determinant() const { return cofactorPairs().determinant(); }

@@ -23,6 +23,7 @@
 namespace rasterpipe {
 
 class PipelineObserver;  // pipeline_observer.hpp
+class MemoryBudget;      // io/memory_budget.hpp
 
 struct RenderOptions {
     Precision precision = Precision::Double;
@@ -31,6 +32,9 @@ struct RenderOptions {
     PipelineObserver* observer = nullptr;  // told what every stage produced (the debugger); none when null
     TextureLodRule textureLod = kDefaultTextureLodRule;  // texture level of detail (scene/texture.hpp)
     bool measureTimes = false;  // time the stages (FrontEndTimes, RasterTimes); a little slower
+    // When set, the render is refused (InputError) before anything is allocated unless what it
+    // takes fits beside what the budget has charged (render_memory.hpp, --max-memory).
+    const MemoryBudget* memory = nullptr;
 };
 
 // What happened to the triangles of a frame, stage by stage (`--stats`).
@@ -44,6 +48,9 @@ struct PipelineCounts {
     std::uint64_t piecesBackFacing = 0;            // … culled as back-facing
     std::uint64_t piecesDegenerate = 0;            // … dropped: zero area after snapping
     std::uint64_t screenTrianglesDrawn = 0;        // … handed to the back end
+    // Triangles, lines and points dropped because a vertex, or what the divide made of it, was
+    // not finite (NaN or infinite) after the transforms (finite_guard.hpp).
+    std::uint64_t primitivesNonFinite = 0;
     RasterStatistics raster;
 
     // Fan pieces culled either way.

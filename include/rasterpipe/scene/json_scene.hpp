@@ -14,18 +14,21 @@
 #include <filesystem>
 #include <string>
 
+#include <rasterpipe/io/input_policy.hpp>
 #include <rasterpipe/scene/scene.hpp>
 
 namespace rasterpipe {
 
 // Reads and parses `path`. Throws InputError (file missing or unreadable, invalid JSON,
-// unknown keys, wrong types, impossible values).
-Scene loadJsonScene(const std::filesystem::path& path);
+// unknown keys, wrong types, impossible values, an included glTF file outside the scene's
+// folder or over the memory limit: `input`, docs/reliability.md).
+Scene loadJsonScene(const std::filesystem::path& path, const InputPolicy& input = {});
 
 // Parses scene text; `fileName` is used in messages and to resolve relative paths.
-Scene parseJsonScene(const std::string& text, const std::string& fileName);
+Scene parseJsonScene(const std::string& text, const std::string& fileName, const InputPolicy& input = {});
 
-// Reads a whole file; throws InputError naming it when it is missing or unreadable.
-std::string readTextFile(const std::filesystem::path& path);
+// Reads a whole file; throws InputError naming it when it is missing or unreadable, or when
+// it (and its parse tree) would not fit `input`'s memory budget.
+std::string readTextFile(const std::filesystem::path& path, const InputPolicy& input = {});
 
 }  // namespace rasterpipe
