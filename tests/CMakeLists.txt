@@ -18,6 +18,7 @@ endfunction()
 
 add_subdirectory(math)
 add_subdirectory(image)
+add_subdirectory(io)
 add_subdirectory(pipeline)
 add_subdirectory(raster)
 add_subdirectory(scene)

@@ -37,8 +37,6 @@ INSTANTIATE_TEST_SUITE_P(
     Files, GltfBadInput,
     ::testing::Values(BadFile{"accessor_outside_buffer.gltf", "accessors[0]", "do not fit"},
                       BadFile{"index_beyond_vertices.gltf", "meshes[0].primitives[0].indices", "beyond the vertex count"},
-                      BadFile{"nan_position.gltf", "accessors[0]", "NaN"},
-                      BadFile{"inf_position.gltf", "accessors[0]", "infinity"},
                       BadFile{"node_cycle.gltf", "nodes[", "cycle"},
                       BadFile{"absurd_count.gltf", "accessors[2]", "absurd"},
                       BadFile{"missing_buffer_file.gltf", "", "no-such-buffer.bin"},

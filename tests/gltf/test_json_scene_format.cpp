@@ -83,17 +83,17 @@ TEST(JsonSceneFormat, ErrorsNameTheKeyPath) {
     EXPECT_EQ(placeOf(R"({"objects": [{"primitive": "cube", "transform": {"orientation": {"look-at": {"target": [0, 0, 0]}}}}]})"),
               "objects[0].transform.orientation.look-at.target");
     EXPECT_EQ(placeOf(R"({"units": "furlongs"})"), "units");
-    EXPECT_EQ(placeOf(R"({"objects": [{"gltf": "../gltf/bad/nan_position.gltf"}]})"), "objects[0].gltf");
+    EXPECT_EQ(placeOf(R"({"objects": [{"gltf": "../gltf/bad/index_beyond_vertices.gltf"}]})"), "objects[0].gltf");
     EXPECT_EQ(placeOf(R"({"objects": [{"gltf": "../gltf/unlit.gltf", "color": "#ffffff"}]})"), "objects[0].color");
     EXPECT_EQ(placeOf(R"({"objects": [{"gltf": "../gltf/unlit.gltf", "primitive": "cube"}]})"), "objects[0]");
     EXPECT_EQ(placeOf("{\n  \"objects\": [,]\n}"), "line 2, column 15");
     // The message of an include error names the element inside the glTF file too.
     try {
-        parseJsonScene(R"({"objects": [{"gltf": "../gltf/bad/nan_position.gltf"}]})", kDir + "inline.json");
+        parseJsonScene(R"({"objects": [{"gltf": "bad/index_beyond_vertices.gltf"}]})",
+                       std::string(RASTERPIPE_SOURCE_DIR) + "/scenes/gltf/inline.json");
         FAIL();
     } catch (const InputError& error) {
-        EXPECT_NE(std::string(error.what()).find("meshes[0].primitives[0].attributes.POSITION"), std::string::npos)
-            << error.what();
+        EXPECT_NE(std::string(error.what()).find("meshes[0].primitives[0].indices"), std::string::npos) << error.what();
     }
 }
 
