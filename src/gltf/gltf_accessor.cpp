@@ -165,7 +165,8 @@ BasicAccessorValues<Value> readAccessorAs(const tinygltf::Model& model, int inde
     // Checked before anything is allocated: an accessor without a buffer view may claim
     // gigabytes of zeros in a few bytes of JSON.
     input.requireMemory(multiplyBytes(valueCount, sizeof(Value)),
-                        place + " (" + std::to_string(out.count) + " elements of " + std::to_string(out.components) + " values)",
+                        "reading " + std::to_string(out.count) + " elements of " + std::to_string(out.components) +
+                            (out.components == 1 ? " value" : " values"),
                         file, place);
 
     if (a.bufferView >= 0) {

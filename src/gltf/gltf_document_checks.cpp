@@ -97,7 +97,7 @@ void checkBuffers(const nlohmann::json& root, const std::filesystem::path& path,
             throw InputError(file, place + ".byteLength", "must be an integer ≥ 1 (glTF 2.0 §5.10)");
         }
         const std::uint64_t bytes = byteLength->get<std::uint64_t>();
-        policy.chargeMemory(bytes, place + " (byteLength " + std::to_string(bytes) + ")", file, place + ".byteLength");
+        policy.chargeMemory(bytes, "the buffer", file, place + ".byteLength");
         auto uri = buffer.find("uri");
         if (uri == buffer.end()) continue;  // the .glb's BIN chunk (tinygltf checks its length)
         if (!uri->is_string()) throw InputError(file, place + ".uri", "expected a string");
@@ -129,7 +129,7 @@ void checkImages(const nlohmann::json& root, const std::filesystem::path& path, 
             continue;
         }
         DataUri data = checkedDataUri(text, {"image/png", "image/jpeg"}, file, place);
-        policy.requireMemory(data.decodedSize, place + " (the embedded image's " + std::to_string(data.decodedSize) + " bytes)", file, place);
+        policy.requireMemory(data.decodedSize, "the embedded image", file, place);
         // The media type must match the content (glTF 2.0 §3.2): the first bytes say which it is.
         std::vector<unsigned char> head = decodeBase64(data.payload.substr(0, std::min<std::size_t>(data.payload.size(), 12)));
         bool png = startsWith(head, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'});

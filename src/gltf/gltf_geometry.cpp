@@ -92,10 +92,10 @@ std::size_t dropNonFinite(ObjectSpaceMesh& mesh, const std::vector<bool>& bad, s
 }  // namespace
 
 std::string NonFiniteTally::warning(const std::string& file) const {
-    return file + ": " + std::to_string(vertices) + (vertices == 1 ? " vertex holds" : " vertices hold") +
-           " non-finite values (NaN or infinity; the first at " + first + "): " + (vertices == 1 ? "it is" : "they are") +
-           " dropped with the " + std::to_string(primitives) + (primitives == 1 ? " triangle, line or point" : " triangles, lines and points") +
-           " that use them (docs/reliability.md, \"Non-finite numbers\")";
+    return file + ": " + std::to_string(vertices) + (vertices == 1 ? " vertex" : " vertices") +
+           " with non-finite values (NaN or infinity; the first at " + first + ") dropped, and with them " +
+           std::to_string(primitives) + (primitives == 1 ? " triangle, line or point" : " triangles, lines or points") +
+           " (docs/reliability.md, \"Non-finite numbers\")";
 }
 
 std::shared_ptr<ObjectSpaceMesh> readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
@@ -117,7 +117,7 @@ std::shared_ptr<ObjectSpaceMesh> readPrimitive(const tinygltf::Model& model, con
     AccessorValues positions = readAttribute(model, primitive, "POSITION", {3}, 0, file, place, input);
     markNonFinite(positions, place + ".attributes.POSITION", bad, firstBad);
     const std::size_t n = positions.count;
-    input.chargeMemory(multiplyBytes(n, sizeof(ObjectSpaceVertex)), place + " (" + std::to_string(n) + " vertices)", file, place);
+    input.chargeMemory(multiplyBytes(n, sizeof(ObjectSpaceVertex)), std::to_string(n) + " vertices", file, place);
     mesh->vertices.resize(n);
     for (std::size_t i = 0; i < n; ++i) mesh->vertices[i].position = {positions.at(i, 0), positions.at(i, 1), positions.at(i, 2)};
     positions = {};
@@ -165,7 +165,7 @@ std::shared_ptr<ObjectSpaceMesh> readPrimitive(const tinygltf::Model& model, con
     }
     const std::size_t count = sequence.size();
     // Strips, fans and loops expand to at most three indices per vertex walked.
-    input.chargeMemory(multiplyBytes(count, 3 * sizeof(std::uint32_t)), place + " (" + std::to_string(count) + " indices)", file, place);
+    input.chargeMemory(multiplyBytes(count, 3 * sizeof(std::uint32_t)), std::to_string(count) + " indices", file, place);
     auto& out = mesh->indices;
     auto requireMultiple = [&](std::size_t k, const char* modeName) {
         if (count % k != 0) {

@@ -139,8 +139,8 @@ void ImageDecoder::checkTextureSize(int imageIndex, int width, int height) const
     // four floats a texel).
     const std::uint64_t kept = textureBytes(width, height);
     const std::uint64_t decoding = multiplyBytes(multiplyBytes(static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height)), 4 * sizeof(float));
-    input_.requireMemory(addBytes(kept, decoding), place + " (" + std::to_string(width) + " × " + std::to_string(height) + " texels, decoded)", file_, place);
-    input_.chargeMemory(kept, place + " (" + std::to_string(width) + " × " + std::to_string(height) + " texels)", file_, place);
+    input_.requireMemory(addBytes(kept, decoding), "decoding " + std::to_string(width) + " × " + std::to_string(height) + " texels", file_, place);
+    input_.chargeMemory(kept, "the texture", file_, place);
 }
 
 void ImageDecoder::decode(int imageIndex, const std::string& name, const unsigned char* bytes, std::size_t size) {

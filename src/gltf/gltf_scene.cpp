@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <sstream>
 
 #include <tiny_gltf.h>
 
@@ -199,7 +200,15 @@ tinygltf::Model loadModel(const std::filesystem::path& path, ImageDecoder& image
     };
     if (!ok) throw InputError(file, "", "tinygltf rejects the file: " + trim(err.empty() ? warn : err));
     images.finish(model);
-    if (!warn.empty()) warnings.push_back(file + ": tinygltf: " + trim(warn));
+    // tinygltf's notes on images it could not load are said better, once, by the material
+    // that loses its texture (gltf_materials.cpp); the rest are passed on.
+    std::string notes;
+    std::istringstream lines(warn);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.empty() || line.rfind("File not found : ", 0) == 0 || line.rfind("Failed to load external 'uri' for image", 0) == 0) continue;
+        notes += (notes.empty() ? "" : "\n") + line;
+    }
+    if (!notes.empty()) warnings.push_back(file + ": tinygltf: " + trim(notes));
     for (std::size_t i = 0; i < model.extensionsRequired.size(); ++i) {
         const std::string& name = model.extensionsRequired[i];
         if (!isSupportedExtension(name)) {

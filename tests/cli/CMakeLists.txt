@@ -14,3 +14,8 @@ set_tests_properties(cli.startup_libraries cli.missing_oiio_module PROPERTIES LA
 add_test(NAME cli.bench_command
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_command.sh $<TARGET_FILE:rasterpipe>)
 set_tests_properties(cli.bench_command PROPERTIES LABELS cli)
+# Hostile input (docs/reliability.md): confinement, data: URIs, versions, limits, warnings,
+# non-finite numbers, stages' output folder.
+add_test(NAME cli.hostile_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_input.sh $<TARGET_FILE:rasterpipe> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.hostile_input PROPERTIES LABELS cli)
