@@ -83,11 +83,12 @@ foreach(case
   set_tests_properties(trace.bad_input.${case_name} PROPERTIES LABELS cli WILL_FAIL FALSE
     PASS_REGULAR_EXPRESSION "rasterpipe trace: .*${message}")
 endforeach()
-add_test(NAME stages.bad_input.missing-directory
-  COMMAND $<TARGET_FILE:rasterpipe> stages ${debug_scene} -o ${CMAKE_CURRENT_BINARY_DIR}/does-not-exist
+# A missing output folder is created (tests/cli/hostile_input.sh); a file where it should be is not.
+add_test(NAME stages.bad_input.output-is-a-file
+  COMMAND $<TARGET_FILE:rasterpipe> stages ${debug_scene} -o ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(stages.bad_input.missing-directory PROPERTIES LABELS cli
-  PASS_REGULAR_EXPRESSION "the output directory does not exist")
+set_tests_properties(stages.bad_input.output-is-a-file PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "CMakeLists.txt: exists and is not a folder")
 
 # The gdb pretty-printers, on a program built without optimisation and with debug info
 # (its own copy of the clipping stage, so that the stage's locals are visible).

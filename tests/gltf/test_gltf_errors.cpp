@@ -44,7 +44,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadFile{"view_outside_buffer.gltf", "bufferViews[0]", "outside"},
                       BadFile{"bad_mesh_index.gltf", "nodes[0].mesh", "does not exist"},
                       BadFile{"invalid_json.gltf", "", "tinygltf rejects"},
-                      BadFile{"truncated.glb", "", "tinygltf rejects"}),
+                      BadFile{"truncated.glb", "header.length", "truncated"}),
     [](const ::testing::TestParamInfo<BadFile>& info) {
         std::string name = info.param.file;
         for (char& c : name)
