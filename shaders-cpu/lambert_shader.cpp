@@ -30,15 +30,10 @@ Vec4f LambertShader::shadeLane(const FragmentInput& input, Vec4f base) const {
     Vec3f irradiance{0, 0, 0};
     for (const EyeSpaceLight& light : lights_) {
         switch (light.kind) {
-            case EyeSpaceLight::Kind::Ambient: irradiance += light.radiance; break;
-            case EyeSpaceLight::Kind::Directional:
-                irradiance += light.radiance * std::max(0.0f, dot(n, light.towardsLight));
-                break;
-            case EyeSpaceLight::Kind::Point: {
-                Vec3f toLight = light.position - input.varyings.eyePosition();
-                float distanceSquared = std::max(lengthSquared(toLight), 1e-8f);
-                Vec3f l = toLight / std::sqrt(distanceSquared);
-                irradiance += light.radiance * (std::max(0.0f, dot(n, l)) / distanceSquared);
+            case EyeSpaceLight::Kind::Ambient: irradiance += light.intensity; break;
+            default: {
+                LightIncidence incidence = lightIncidenceAt(light, input.varyings.eyePosition());
+                irradiance += incidence.illuminance * std::max(0.0f, dot(n, incidence.towardsLight));
                 break;
             }
         }

@@ -1,10 +1,13 @@
 // The lit shader: Lambert's diffuse reflection, colour = base · (ambient + Σ max(0, N·L) ·
 // radiance) + emission, per fragment in eye space.
 //
-// Implements: directional, point (inverse-square falloff) and ambient lights; the
+// Implements: directional, point and spot lights (punctual_light.hpp: inverse-square falloff,
+// range window, cone) and ambient lights, each light's intensity taken as the illuminance E
+// it brings (so without 1/π: the historic convention of this shader); the
 // interpolated vertex normal, renormalised, or the face normal when the mesh has none; the
 // normal flipped on back faces of double-sided materials (glTF 2.0 §3.9.5).
-// Does not implement: specular terms, shadows, metallic-roughness PBR.
+// Does not implement: specular terms, shadows, image-based lighting, normal maps (the
+// metallic-roughness shader, pbr_shader.hpp, does all of these).
 #pragma once
 
 #include <vector>
@@ -12,15 +15,9 @@
 #include <rasterpipe/raster/fragment_shader.hpp>
 #include <rasterpipe/scene/material.hpp>
 
-namespace rasterpipe {
+#include "punctual_light.hpp"
 
-struct EyeSpaceLight {
-    enum class Kind { Directional, Point, Ambient };
-    Kind kind = Kind::Directional;
-    Vec3f towardsLight{0, 0, 1};  // unit, eye space (directional)
-    Vec3f position;               // eye space (point)
-    Vec3f radiance{1, 1, 1};      // colour × intensity, linear light
-};
+namespace rasterpipe {
 
 class LambertShader final : public FragmentShader {
 public:

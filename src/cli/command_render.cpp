@@ -8,6 +8,7 @@
 #include <rasterpipe/gltf/gltf_scene.hpp>
 #include <rasterpipe/image/color.hpp>
 #include <rasterpipe/image/png_output.hpp>
+#include <rasterpipe/image/tone_mapping.hpp>
 #include <rasterpipe/io/input_error.hpp>
 #include <rasterpipe/parallel/thread_limit.hpp>
 #include <rasterpipe/pipeline/render.hpp>
@@ -18,6 +19,7 @@
 
 #include "arguments.hpp"
 #include "frame_statistics.hpp"
+#include "shading_arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
@@ -44,7 +46,7 @@ options:
                            so that --samples 1 renders match llvmpipe pixel for pixel; quad
                            the same with an exact log2, as GPUs do; pixel by the GL formula
                            from each pixel's own derivatives (docs/scene-format.md)
-)" + std::string(kBackendOptionsUsage) + R"(  --scene N                glTF: render scene N instead of the default scene
+)" + std::string(kShadingOptionsUsage) + std::string(kBackendOptionsUsage) + R"(  --scene N                glTF: render scene N instead of the default scene
   --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
   --stats                  print the time of each stage and what each stage did with the
                            triangles and fragments (three lines after the summary)
@@ -61,6 +63,7 @@ struct RenderCommandOptions {
     Precision precision = Precision::Double;
     TextureLodRule textureLod = kDefaultTextureLodRule;
     BackendOptions backend;
+    ShadingArguments shading;
     GltfLoadOptions gltf;
     bool quiet = false;
     bool stats = false;
@@ -91,6 +94,7 @@ RenderCommandOptions parseRenderArguments(const Arguments& args) {
         } else if (word == "--texture-lod") {
             o.textureLod = ArgumentCursor::parseTextureLodRule(word, cursor.valueFor(word));
         } else if (parseBackendOption(word, cursor, o.backend)) {
+        } else if (parseShadingOption(word, cursor, o.shading)) {
         } else if (word == "--scene") {
             std::string text = cursor.valueFor(word);
             if (text == "0") o.gltf.sceneIndex = 0;
@@ -140,12 +144,14 @@ int runRender(const Arguments& args) {
     renderOptions.precision = o.precision;
     renderOptions.textureLod = o.textureLod;
     renderOptions.measureTimes = o.stats;
+    applyShadingArguments(o.shading, scene, renderOptions);
     RenderResult result = renderScene(scene, renderOptions);
     bool withAlpha = scene.background.w < 1.0f;
     OutputTimes outputTimes;
     auto stageStart = StageClock::now();
     LinearImage resolved = result.framebuffer.resolve();
     outputTimes.resolveMs = millisecondsSince(stageStart);
+    toneMapImage(resolved, o.shading.toneMapping, o.shading.exposureEv);
     stageStart = StageClock::now();
     Srgb8Image encoded = encodeToSrgb8(resolved, withAlpha);
     outputTimes.encodeMs = millisecondsSince(stageStart);

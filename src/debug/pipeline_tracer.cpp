@@ -137,7 +137,7 @@ void PipelineTracer::onTriangleClipped(std::uint32_t triangleIndex, const ClipSp
     journey.modelToWorld = instance_->modelToWorld;
     journey.mirrored = clip_.mirrored;
     journey.doubleSided = instance_->material.doubleSided;
-    journey.shader = instance_->material.unlit ? "unlit" : "lambert";
+    journey.shader = shadingModelName(instance_->material.shading);
     for (int k = 0; k < 3; ++k) {
         TracedVertex& v = journey.vertices[static_cast<std::size_t>(k)];
         v.meshIndex = mesh.indices[std::size_t{triangleIndex} * 3 + static_cast<std::size_t>(k)];

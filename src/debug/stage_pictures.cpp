@@ -59,7 +59,7 @@ MeshInstance lineInstance(const std::string& name, const std::vector<Segment>& s
     MeshInstance instance;
     instance.name = name;
     instance.mesh = mesh;
-    instance.material.unlit = true;
+    instance.material.shading = ShadingModel::Unlit;
     return instance;
 }
 
@@ -83,7 +83,7 @@ MeshInstance flatInstance(const std::string& name, const std::vector<FlatTriangl
     MeshInstance instance;
     instance.name = name;
     instance.mesh = mesh;
-    instance.material.unlit = true;
+    instance.material.shading = ShadingModel::Unlit;
     instance.material.doubleSided = true;
     return instance;
 }

@@ -50,6 +50,15 @@ std::shared_ptr<ObjectSpaceMesh> readPrimitive(const tinygltf::Model& model, con
         AccessorValues normals = readAttribute(model, primitive, "NORMAL", {3}, n, file, place);
         for (std::size_t i = 0; i < n; ++i) mesh->vertices[i].normal = {normals.at(i, 0), normals.at(i, 1), normals.at(i, 2)};
     }
+    if (primitive.attributes.count("TANGENT")) {
+        // §3.7.2.1: XYZW, xyz normalised, w = ±1 the bitangent's handedness. A w that is not ±1
+        // is taken by its sign (exporters write ±1; 0 would mean "no tangent" downstream).
+        AccessorValues tangents = readAttribute(model, primitive, "TANGENT", {4}, n, file, place);
+        for (std::size_t i = 0; i < n; ++i) {
+            mesh->vertices[i].tangent = {static_cast<float>(tangents.at(i, 0)), static_cast<float>(tangents.at(i, 1)),
+                                         static_cast<float>(tangents.at(i, 2)), tangents.at(i, 3) < 0 ? -1.0f : 1.0f};
+        }
+    }
     if (primitive.attributes.count("COLOR_0")) {
         AccessorValues colors = readAttribute(model, primitive, "COLOR_0", {3, 4}, n, file, place);
         for (std::size_t i = 0; i < n; ++i) {

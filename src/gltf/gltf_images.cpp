@@ -84,12 +84,8 @@ bool ImageDecoder::hook(tinygltf::Image* image, int imageIndex, std::string*, st
 void ImageDecoder::decode(int imageIndex, const std::string& name, const unsigned char* bytes, std::size_t size) {
     if (moduleUnavailable_) return;
     try {
-        auto texture = std::make_shared<Texture>();
-        texture->name = name;
-        // Every texture rasterpipe samples (base colour, emissive) is sRGB-encoded (§3.9.2, §3.9.3).
-        texture->levels.push_back(textureLevelFrom(decodeImageBytes(bytes, size), true));
-        buildMipChain(*texture);
-        textures_[imageIndex] = std::move(texture);
+        decoded_[imageIndex] = decodeImageBytes(bytes, size);
+        names_[imageIndex] = name;
     } catch (const OiioModuleUnavailable&) {
         // Not a fault of this image, and not a warning: rasterpipe is installed incompletely.
         // Kept until finish(), so that it does not unwind through tinygltf's frames.
@@ -102,7 +98,7 @@ void ImageDecoder::decode(int imageIndex, const std::string& name, const unsigne
 void ImageDecoder::finish(const tinygltf::Model& model) {
     for (std::size_t i = 0; i < model.images.size(); ++i) {
         const int index = static_cast<int>(i);
-        if (textures_.count(index) || failures_.count(index)) continue;
+        if (decoded_.count(index) || failures_.count(index)) continue;
         const tinygltf::Image& image = model.images[i];
         if (image.bufferView >= 0) {
             // Checked here; an image view that leaves its buffer is an error of the file.
@@ -130,9 +126,18 @@ void ImageDecoder::finish(const tinygltf::Model& model) {
     if (moduleUnavailable_) std::rethrow_exception(moduleUnavailable_);
 }
 
-std::shared_ptr<const Texture> ImageDecoder::texture(int index) const {
-    auto it = textures_.find(index);
-    return it == textures_.end() ? nullptr : it->second;
+std::shared_ptr<const Texture> ImageDecoder::texture(int index, bool srgb) const {
+    auto cached = textures_.find({index, srgb});
+    if (cached != textures_.end()) return cached->second;
+    auto image = decoded_.find(index);
+    if (image == decoded_.end()) return nullptr;
+    auto texture = std::make_shared<Texture>();
+    auto name = names_.find(index);
+    if (name != names_.end()) texture->name = name->second;
+    texture->levels.push_back(textureLevelFrom(image->second, srgb));
+    buildMipChain(*texture);
+    textures_[{index, srgb}] = texture;
+    return texture;
 }
 
 std::string ImageDecoder::failure(int index) const {

@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <rasterpipe/image/decoded_image.hpp>
@@ -40,8 +41,11 @@ public:
     // OiioModuleUnavailable when the module that decodes images cannot be loaded.
     void finish(const tinygltf::Model& model);
 
-    // The decoded texture of images[index], or null with the reason in warnings().
-    std::shared_ptr<const Texture> texture(int index) const;
+    // The decoded texture of images[index], or null with the reason in failure(). `srgb`:
+    // colour data, sRGB-decoded (base colour and emissive textures, §3.9.2, §3.9.3); otherwise
+    // the values as stored (metallic-roughness, normal and occlusion textures are linear). Each
+    // encoding is built once, on first use.
+    std::shared_ptr<const Texture> texture(int index, bool srgb = true) const;
     std::string failure(int index) const;
 
 private:
@@ -50,7 +54,9 @@ private:
     void decode(int imageIndex, const std::string& name, const unsigned char* bytes, std::size_t size);
 
     std::string file_;
-    std::map<int, std::shared_ptr<const Texture>> textures_;
+    std::map<int, DecodedImage> decoded_;
+    std::map<int, std::string> names_;
+    mutable std::map<std::pair<int, bool>, std::shared_ptr<const Texture>> textures_;
     std::map<int, std::string> failures_;
     std::exception_ptr moduleUnavailable_;  // rethrown by finish()
 };

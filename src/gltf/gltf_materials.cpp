@@ -73,9 +73,11 @@ void readTextureTransform(const tinygltf::ExtensionMap& extensions, TextureBindi
     }
 }
 
-TextureBinding readTextureInfo(const tinygltf::Model& model, const tinygltf::TextureInfo& info,
-                               const ImageDecoder& images, const std::string& file, const std::string& place,
-                               std::vector<std::string>& warnings) {
+// A textureInfo (§5.22; also normalTextureInfo, occlusionTextureInfo, which add scale or
+// strength): its texture, sampler, texCoord and KHR_texture_transform. `srgb`: colour data.
+template <typename Info>
+TextureBinding readTextureInfo(const tinygltf::Model& model, const Info& info, bool srgb, const ImageDecoder& images,
+                               const std::string& file, const std::string& place, std::vector<std::string>& warnings) {
     TextureBinding binding;
     if (info.index < 0) return binding;
     if (static_cast<std::size_t>(info.index) >= model.textures.size()) {
@@ -110,7 +112,7 @@ TextureBinding readTextureInfo(const tinygltf::Model& model, const tinygltf::Tex
     if (static_cast<std::size_t>(texture.source) >= model.images.size()) {
         throw InputError(file, texturePlace + ".source", "image " + std::to_string(texture.source) + " does not exist");
     }
-    binding.texture = images.texture(texture.source);
+    binding.texture = images.texture(texture.source, srgb);
     if (!binding.texture) {
         warnings.push_back(file + ": images[" + std::to_string(texture.source) + "]: " + images.failure(texture.source) +
                            "; " + place + " is ignored (rendered as if it were white)");
@@ -120,11 +122,15 @@ TextureBinding readTextureInfo(const tinygltf::Model& model, const tinygltf::Tex
 
 }  // namespace
 
+// FLIP: Lambert until the metallic-roughness shader is the default.
+constexpr ShadingModel kDefaultGltfShading = ShadingModel::Lambert;
+
 Material readMaterial(const tinygltf::Model& model, int index, const ImageDecoder& images, const std::string& file,
                       std::vector<std::string>& warnings) {
     Material material;
     if (index < 0) {
         material.name = "default material (§3.9.6)";
+        material.shading = kDefaultGltfShading;
         return material;
     }
     if (static_cast<std::size_t>(index) >= model.materials.size()) {
@@ -142,8 +148,26 @@ Material readMaterial(const tinygltf::Model& model, int index, const ImageDecode
     }
     material.baseColorFactor = {static_cast<float>(factor[0]), static_cast<float>(factor[1]),
                                 static_cast<float>(factor[2]), static_cast<float>(factor[3])};
-    material.baseColorTexture = readTextureInfo(model, m.pbrMetallicRoughness.baseColorTexture, images, file,
+    material.baseColorTexture = readTextureInfo(model, m.pbrMetallicRoughness.baseColorTexture, true, images, file,
                                                 place + ".pbrMetallicRoughness.baseColorTexture", warnings);
+    // §3.9.2: metallicFactor, roughnessFactor in [0, 1]; the texture's B and G channels, linear.
+    auto unitFactor = [&](double value, const std::string& key) {
+        if (!std::isfinite(value) || value < 0 || value > 1) throw InputError(file, place + key, "must be in [0, 1]");
+        return static_cast<float>(value);
+    };
+    material.metallicFactor = unitFactor(m.pbrMetallicRoughness.metallicFactor, ".pbrMetallicRoughness.metallicFactor");
+    material.roughnessFactor = unitFactor(m.pbrMetallicRoughness.roughnessFactor, ".pbrMetallicRoughness.roughnessFactor");
+    material.metallicRoughnessTexture =
+        readTextureInfo(model, m.pbrMetallicRoughness.metallicRoughnessTexture, false, images, file,
+                        place + ".pbrMetallicRoughness.metallicRoughnessTexture", warnings);
+    // §3.9.3: the normal texture (scale: any finite number) and the occlusion texture
+    // (strength in [0, 1]), both linear data.
+    material.normalTexture = readTextureInfo(model, m.normalTexture, false, images, file, place + ".normalTexture", warnings);
+    if (!std::isfinite(m.normalTexture.scale)) throw InputError(file, place + ".normalTexture.scale", "must be a finite number");
+    material.normalScale = static_cast<float>(m.normalTexture.scale);
+    material.occlusionTexture =
+        readTextureInfo(model, m.occlusionTexture, false, images, file, place + ".occlusionTexture", warnings);
+    material.occlusionStrength = unitFactor(m.occlusionTexture.strength, ".occlusionTexture.strength");
     if (!m.emissiveFactor.empty()) {
         if (m.emissiveFactor.size() != 3) throw InputError(file, place + ".emissiveFactor", "expected 3 numbers");
         for (double e : m.emissiveFactor)
@@ -157,7 +181,8 @@ Material readMaterial(const tinygltf::Model& model, int index, const ImageDecode
                                 place + ".extensions.KHR_materials_emissive_strength.emissiveStrength");
         material.emissiveFactor = material.emissiveFactor * static_cast<float>(s);
     }
-    material.emissiveTexture = readTextureInfo(model, m.emissiveTexture, images, file, place + ".emissiveTexture", warnings);
+    material.emissiveTexture =
+        readTextureInfo(model, m.emissiveTexture, true, images, file, place + ".emissiveTexture", warnings);
     if (m.alphaMode == "OPAQUE") material.alphaMode = AlphaMode::Opaque;
     else if (m.alphaMode == "MASK") material.alphaMode = AlphaMode::Mask;
     else if (m.alphaMode == "BLEND") material.alphaMode = AlphaMode::Blend;
@@ -167,7 +192,8 @@ Material readMaterial(const tinygltf::Model& model, int index, const ImageDecode
     }
     material.alphaCutoff = static_cast<float>(m.alphaCutoff);
     material.doubleSided = m.doubleSided;
-    material.unlit = m.extensions.count("KHR_materials_unlit") > 0;
+    material.shading =
+        m.extensions.count("KHR_materials_unlit") > 0 ? ShadingModel::Unlit : kDefaultGltfShading;
     return material;
 }
 

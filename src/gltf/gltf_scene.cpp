@@ -133,7 +133,7 @@ Camera cameraFrom(const tinygltf::Camera& c, const std::string& file, const std:
 }
 
 Light lightFrom(const tinygltf::Model& model, int index, const Mat4d& world, const std::string& file,
-                const std::string& place, std::vector<std::string>& warnings) {
+                const std::string& place) {
     if (index < 0 || static_cast<std::size_t>(index) >= model.lights.size()) {
         throw InputError(file, place, "light " + std::to_string(index) + " does not exist");
     }
@@ -150,10 +150,24 @@ Light lightFrom(const tinygltf::Model& model, int index, const Mat4d& world, con
         // §KHR_lights_punctual: the light points down its node's −z.
         light.direction = normalize(transformDirection(world, Vec3d{0, 0, -1}));
     } else if (l.type == "point" || l.type == "spot") {
-        light.kind = Light::Kind::Point;
+        light.kind = l.type == "spot" ? Light::Kind::Spot : Light::Kind::Point;
         light.position = transformPoint(world, Vec3d{0, 0, 0});
+        // A spot light's cone points down the node's −z too. The node's scale moves and turns
+        // the light but changes none of its properties (range, cone angles, intensity).
+        light.direction = normalize(transformDirection(world, Vec3d{0, 0, -1}));
+        if (!std::isfinite(l.range) || l.range < 0) throw InputError(file, lightPlace + ".range", "must be > 0");
+        if (l.range > 0) light.range = l.range;  // tinygltf: 0 when absent, i.e. infinite
         if (l.type == "spot") {
-            warnings.push_back(file + ": " + lightPlace + ": spot lights are rendered as point lights (no cone)");
+            const double inner = l.spot.innerConeAngle, outer = l.spot.outerConeAngle;
+            constexpr double kHalfPi = 1.5707963267948966;
+            if (!std::isfinite(outer) || outer <= 0 || outer > kHalfPi) {
+                throw InputError(file, lightPlace + ".spot.outerConeAngle", "must be in (0, π/2]");
+            }
+            if (!std::isfinite(inner) || inner < 0 || inner >= outer) {
+                throw InputError(file, lightPlace + ".spot.innerConeAngle", "must be in [0, outerConeAngle)");
+            }
+            light.innerConeAngle = inner;
+            light.outerConeAngle = outer;
         }
     } else {
         throw InputError(file, lightPlace + ".type", "expected directional, point or spot, got \"" + l.type + "\"");
@@ -327,7 +341,7 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
             if (!light->second.Has("light") || !light->second.Get("light").IsInt()) {
                 throw InputError(file, lightPlace, "expected the index of a light");
             }
-            content.lights.push_back(lightFrom(model, light->second.Get("light").Get<int>(), world, file, lightPlace, content.warnings));
+            content.lights.push_back(lightFrom(model, light->second.Get("light").Get<int>(), world, file, lightPlace));
         }
         for (std::size_t c = node.children.size(); c-- > 0;) {
             stack.push_back({node.children[c], world, place + ".children[" + std::to_string(c) + "]"});

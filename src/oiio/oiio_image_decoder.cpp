@@ -1,11 +1,14 @@
 #include <rasterpipe/oiio/oiio_image_decoder.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+
+#include <rasterpipe/io/input_error.hpp>
 
 
 namespace rasterpipe {
@@ -44,6 +47,28 @@ DecodedImage decodeImageBytesWithOiio(const unsigned char* bytes, std::size_t si
         throw std::runtime_error("cannot decode the image: " + input->geterror());
     }
     input->close();
+    return image;
+}
+
+DecodedImage readLinearImageFileWithOiio(const std::filesystem::path& path) {
+    const std::string file = path.string();
+    auto input = OIIO::ImageInput::open(file);
+    if (!input) throw InputError(file, "", "cannot read the image: " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = input->spec();
+    try {
+        checkDecodableImage(spec.width, spec.height, std::min(spec.nchannels, 4));
+    } catch (const std::runtime_error& error) {
+        throw InputError(file, "", error.what());
+    }
+    std::vector<float> all(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+    if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data())) {
+        throw InputError(file, "", "cannot decode the image: " + input->geterror());
+    }
+    input->close();
+    DecodedImage image{spec.width, spec.height, 3, {}};
+    image.values.resize(static_cast<std::size_t>(spec.width) * spec.height * 3);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(spec.width) * spec.height; ++i)
+        for (int c = 0; c < 3; ++c) image.values[i * 3 + c] = all[i * spec.nchannels + std::min(c, spec.nchannels - 1)];
     return image;
 }
 

@@ -24,6 +24,10 @@ public:
         return decodeImageBytesWithOiio(bytes, size);
     }
 
+    DecodedImage readLinearImageFile(const std::filesystem::path& path) const override {
+        return readLinearImageFileWithOiio(path);
+    }
+
     compare::CompareOutcome runComparison(const compare::CompareRequest& request) const override {
         return compare::runComparison(request);
     }
@@ -34,7 +38,7 @@ public:
 }  // namespace rasterpipe
 
 // Its name is kOiioModuleEntryPoint; oiio_module.map exports it and nothing else.
-extern "C" [[gnu::visibility("default")]] const rasterpipe::OiioModule* rasterpipe_oiio_module_v1() {
+extern "C" [[gnu::visibility("default")]] const rasterpipe::OiioModule* rasterpipe_oiio_module_v2() {
     static const rasterpipe::OiioModuleImplementation module;
     return &module;
 }

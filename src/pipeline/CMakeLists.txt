@@ -10,6 +10,7 @@ add_library(rasterpipe_pipeline STATIC
   primitive_assembly.cpp
   back_face_cull.cpp
   render.cpp
+  frame_lighting.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/sample_pattern.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/triangle_setup.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/fragment_batch.cpp
@@ -22,6 +23,12 @@ add_library(rasterpipe_pipeline STATIC
   ${PROJECT_SOURCE_DIR}/src/scene/texture_sampling.cpp
   ${PROJECT_SOURCE_DIR}/shaders-cpu/base_color.cpp
   ${PROJECT_SOURCE_DIR}/shaders-cpu/unlit_shader.cpp
-  ${PROJECT_SOURCE_DIR}/shaders-cpu/lambert_shader.cpp)
+  ${PROJECT_SOURCE_DIR}/src/scene/environment_light.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/split_sum_brdf.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/studio_environment.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/lambert_shader.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/punctual_light.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/surface_normal.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/pbr_shader.cpp)
 target_include_directories(rasterpipe_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rasterpipe_pipeline PUBLIC rasterpipe_math rasterpipe_image rasterpipe_parallel PRIVATE rasterpipe_warnings)

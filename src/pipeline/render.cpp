@@ -15,33 +15,14 @@
 #include <rasterpipe/raster/stage_clock.hpp>
 #include <rasterpipe/parallel/parallel_for.hpp>
 
+#include "frame_lighting.hpp"
 #include "shaders-cpu/lambert_shader.hpp"
+#include "shaders-cpu/pbr_shader.hpp"
 #include "shaders-cpu/unlit_shader.hpp"
 
 namespace rasterpipe {
 
 namespace {
-
-std::vector<EyeSpaceLight> lightsInEyeSpace(const std::vector<Light>& lights, const Mat4d& worldToEye) {
-    std::vector<EyeSpaceLight> out;
-    for (const Light& light : lights) {
-        EyeSpaceLight e;
-        e.radiance = light.color * light.intensity;
-        switch (light.kind) {
-            case Light::Kind::Ambient: e.kind = EyeSpaceLight::Kind::Ambient; break;
-            case Light::Kind::Directional:
-                e.kind = EyeSpaceLight::Kind::Directional;
-                e.towardsLight = Vec3f(normalize(-transformDirection(worldToEye, light.direction)));
-                break;
-            case Light::Kind::Point:
-                e.kind = EyeSpaceLight::Kind::Point;
-                e.position = Vec3f(transformPoint(worldToEye, light.position));
-                break;
-        }
-        out.push_back(e);
-    }
-    return out;
-}
 
 // Stages 1–3 for one instance.
 ClipSpaceMesh vertexStages(const MeshInstance& instance, const Mat4d& worldToEye, const Mat4d& eyeToClip,
@@ -215,8 +196,10 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
     const Viewport viewport{scene.width, scene.height};
     const Mat4d worldToEye = scene.camera.worldToEye();
     const Mat4d eyeToClip = scene.camera.projection(static_cast<double>(scene.width) / scene.height);
-    const std::vector<EyeSpaceLight> lights =
-        lightsInEyeSpace(scene.lights.empty() ? defaultLights(scene.camera) : scene.lights, worldToEye);
+    const FrameLighting lighting = lightFrame(scene, options.lights, worldToEye);
+    if (scene.environmentBackground && scene.environment && options.lights != LightSelection::None) {
+        drawEnvironmentBackground(*scene.environment, scene.camera, worldToEye, eyeToClip, result.framebuffer);
+    }
 
     // Opaque and masked first in scene order, then blended from far to near.
     std::vector<const MeshInstance*> order;
@@ -241,9 +224,14 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
     for (const MeshInstance* instance : order) {
         const Material& material = instance->material;
         UnlitShader unlit(material);
-        LambertShader lambert(material, lights);
+        LambertShader lambert(material, lighting.lambertLights);
+        MetallicRoughnessShader pbr(material, lighting.metallicRoughness);
         DrawState state;
-        state.shader = material.unlit ? static_cast<const FragmentShader*>(&unlit) : &lambert;
+        switch (options.shading.value_or(material.shading)) {
+            case ShadingModel::Unlit: state.shader = &unlit; break;
+            case ShadingModel::Lambert: state.shader = &lambert; break;
+            case ShadingModel::MetallicRoughness: state.shader = &pbr; break;
+        }
         state.textureLod = options.textureLod;
         state.measureTimes = options.measureTimes;
         if (material.alphaMode == AlphaMode::Blend) {

@@ -132,24 +132,48 @@ Camera readCamera(const JsonReader& node, double aspect, bool leftHanded) {
     return camera;
 }
 
+// A light (docs/scene-format.md, "Lights"): KHR_lights_punctual's directional, point and
+// spot lights, written with positions and directions instead of a node, angles in degrees.
 Light readLight(const JsonReader& node, bool leftHanded) {
-    node.rejectUnknownKeys({"type", "direction", "position", "color", "intensity"});
+    node.rejectUnknownKeys({"type", "direction", "position", "color", "intensity", "range", "inner_cone_angle",
+                            "outer_cone_angle"});
     Light light;
     std::string type = node.child("type").string();
     if (type == "directional") light.kind = Light::Kind::Directional;
     else if (type == "point") light.kind = Light::Kind::Point;
+    else if (type == "spot") light.kind = Light::Kind::Spot;
     else if (type == "ambient") light.kind = Light::Kind::Ambient;
-    else node.child("type").fail("expected \"directional\", \"point\" or \"ambient\", got \"" + type + "\"");
+    else node.child("type").fail("expected \"directional\", \"point\", \"spot\" or \"ambient\", got \"" + type + "\"");
     double zSign = leftHanded ? -1 : 1;
-    if (light.kind == Light::Kind::Directional) {
+    const bool positioned = light.kind == Light::Kind::Point || light.kind == Light::Kind::Spot;
+    const bool directed = light.kind == Light::Kind::Directional || light.kind == Light::Kind::Spot;
+    if (directed) {
         JsonReader d = node.child("direction");
         Vec3d dir = d.vec3();
         if (length(dir) == 0) d.fail("the direction must not be zero");
         light.direction = normalize(Vec3d{dir.x, dir.y, dir.z * zSign});
+    } else if (node.has("direction")) {
+        node.child("direction").fail("only directional and spot lights have a direction");
     }
-    if (light.kind == Light::Kind::Point) {
+    if (positioned) {
         Vec3d p = node.child("position").vec3();
         light.position = {p.x, p.y, p.z * zSign};
+    } else if (node.has("position")) {
+        node.child("position").fail("only point and spot lights have a position");
+    }
+    if (node.has("range")) {
+        if (!positioned) node.child("range").fail("only point and spot lights have a range");
+        light.range = node.child("range").numberInRange(0, 1e300, false, true);
+    }
+    for (const char* key : {"inner_cone_angle", "outer_cone_angle"})
+        if (node.has(key) && light.kind != Light::Kind::Spot) node.child(key).fail("only a spot light has a cone");
+    if (light.kind == Light::Kind::Spot) {
+        if (node.has("outer_cone_angle")) light.outerConeAngle = radians(node.child("outer_cone_angle").numberInRange(0, 90, false, true));
+        if (node.has("inner_cone_angle")) {
+            JsonReader inner = node.child("inner_cone_angle");
+            light.innerConeAngle = radians(inner.numberInRange(0, 90, true, false));
+            if (light.innerConeAngle >= light.outerConeAngle) inner.fail("must be smaller than outer_cone_angle");
+        }
     }
     if (node.has("color")) light.color = srgbToLinear(node.child("color").colorSrgb()).xyz();
     if (node.has("intensity")) light.intensity = static_cast<float>(node.child("intensity").numberInRange(0, 1e9, true, true));
@@ -212,7 +236,8 @@ double metresPer(const JsonReader& node) {
 
 MeshInstance readPrimitiveObject(const JsonReader& node, bool leftHanded, double sceneUnit) {
     node.rejectUnknownKeys({"name", "primitive", "transform", "color", "shading", "double_sided", "segments", "rings",
-                            "subdivisions", "vertices", "vertex_colors", "units"});
+                            "subdivisions", "vertices", "vertex_colors", "units", "metallic", "roughness", "emissive",
+                            "emissive_strength"});
     MeshInstance instance;
     std::string kind = node.child("primitive").string();
     instance.name = node.has("name") ? node.child("name").string() : kind;
@@ -234,12 +259,28 @@ MeshInstance readPrimitiveObject(const JsonReader& node, bool leftHanded, double
         material.baseColorFactor = c;
         if (c.w < 1) material.alphaMode = AlphaMode::Blend;
     }
+    material.shading = ShadingModel::Lambert;
     if (node.has("shading")) {
-        std::string shading = node.child("shading").string();
-        if (shading != "lambert" && shading != "unlit") {
-            node.child("shading").fail("expected \"lambert\" or \"unlit\", got \"" + shading + "\"");
-        }
-        material.unlit = shading == "unlit";
+        JsonReader shading = node.child("shading");
+        std::string name = shading.string();
+        if (name == "pbr") material.shading = ShadingModel::MetallicRoughness;
+        else if (name == "lambert") material.shading = ShadingModel::Lambert;
+        else if (name == "unlit") material.shading = ShadingModel::Unlit;
+        else shading.fail("expected \"pbr\", \"lambert\" or \"unlit\", got \"" + name + "\"");
+    }
+    // The metallic-roughness inputs (glTF 2.0 §3.9.2), defaults chosen for a plain coloured
+    // object: a dielectric of medium roughness (glTF's own defaults, 1 and 1, are a rough metal).
+    material.metallicFactor = 0.0f;
+    material.roughnessFactor = 0.5f;
+    for (const char* key : {"metallic", "roughness", "emissive", "emissive_strength"}) {
+        if (node.has(key) && material.shading == ShadingModel::Unlit) node.child(key).fail("an unlit object has no such input");
+    }
+    if (node.has("metallic")) material.metallicFactor = static_cast<float>(node.child("metallic").numberInRange(0, 1, true, true));
+    if (node.has("roughness")) material.roughnessFactor = static_cast<float>(node.child("roughness").numberInRange(0, 1, true, true));
+    if (node.has("emissive")) material.emissiveFactor = srgbToLinear(node.child("emissive").colorSrgb()).xyz();
+    if (node.has("emissive_strength")) {
+        material.emissiveFactor =
+            material.emissiveFactor * static_cast<float>(node.child("emissive_strength").numberInRange(0, 1e9, true, true));
     }
     if (node.has("double_sided")) material.doubleSided = node.child("double_sided").boolean();
     return instance;

@@ -149,7 +149,7 @@ TEST(GltfLoader, MaterialsAndExtensions) {
     EXPECT_EQ(alpha.instances[1].material.alphaMode, AlphaMode::Mask);
     EXPECT_FLOAT_EQ(alpha.instances[1].material.alphaCutoff, 0.5f);
     EXPECT_EQ(alpha.instances[3].material.alphaMode, AlphaMode::Blend);
-    EXPECT_TRUE(alpha.instances[0].material.unlit);
+    EXPECT_TRUE(alpha.instances[0].material.unlit());
     // The texture: 16 × 16 sRGB 235 → linear, with a mip chain down to 1 × 1 (5 levels).
     const auto& texture = alpha.instances[0].material.baseColorTexture;
     ASSERT_TRUE(texture);
@@ -176,7 +176,7 @@ TEST(GltfLoader, MaterialsAndExtensions) {
     EXPECT_EQ(lit.lights[0].kind, Light::Kind::Directional);
     EXPECT_EQ(lit.lights[1].kind, Light::Kind::Point);
     EXPECT_NEAR(lit.lights[1].position.y, 1.2, 1e-6);
-    EXPECT_FALSE(lit.instances[0].material.unlit);
+    EXPECT_FALSE(lit.instances[0].material.unlit());
     EXPECT_EQ(lit.instances[1].material.emissiveFactor, (Vec3f{1, 0.4f, 0}));
 }
 
@@ -213,7 +213,7 @@ TEST(GltfLoader, ExporterStyleFileWithTwoScenes) {
     EXPECT_EQ(first.lights.size(), 2u);
     // The cube's material: the base colour texture is used; normal and occlusion maps are ignored.
     EXPECT_TRUE(first.instances[0].material.baseColorTexture);
-    EXPECT_FALSE(first.instances[0].material.unlit);
+    EXPECT_FALSE(first.instances[0].material.unlit());
     // KHR_materials_emissive_strength multiplies the emissive factor: (1, 0.8, 0.4) × 0.8.
     EXPECT_NEAR(first.instances[1].material.emissiveFactor.y, 0.64f, 1e-6);
     // The camera sits 8 units from the rig's centre, looking at it.

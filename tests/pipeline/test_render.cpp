@@ -29,7 +29,7 @@ MeshInstance unlitInstance(ObjectSpaceMesh mesh, Mat4d model, const char* color)
     i.mesh = std::make_shared<ObjectSpaceMesh>(std::move(mesh));
     i.modelToWorld = model;
     i.material.baseColorFactor = srgbToLinear(*parseHexColor(color));
-    i.material.unlit = true;
+    i.material.shading = ShadingModel::Unlit;
     return i;
 }
 

@@ -47,7 +47,7 @@ TEST(Stages, FloatPrecisionRoundsWorldPositions) {
 TEST(Stages, WorldToEyeIsTheInverseOfTheCamera) {
     Mat4d view = lookAt(Vec3d{0, 0, 10}, Vec3d{0, 0, 0}, Vec3d{0, 1, 0});
     WorldSpaceMesh world;
-    world.vertices.push_back({{1, 2, 3}, {0, 0, 1}, {1, 1, 1, 1}, {}, {}});
+    world.vertices.push_back({{1, 2, 3}, {0, 0, 1}, {1, 1, 1, 1}, {}, {}, {}});
     EyeSpaceMesh eye = transformWorldToEye(world, view);
     EXPECT_NEAR(eye.vertices[0].position.x, 1, 1e-14);
     EXPECT_NEAR(eye.vertices[0].position.y, 2, 1e-14);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 
 #include <rasterpipe/image/decoded_image.hpp>
 
@@ -16,5 +17,10 @@ namespace rasterpipe {
 // Throws std::runtime_error saying why the bytes cannot be decoded (unknown signature,
 // corrupt data, absurd size or channel count).
 DecodedImage decodeImageBytesWithOiio(const unsigned char* bytes, std::size_t size);
+
+// A linear-light image file (an --environment: .hdr, .exr, or anything OpenImageIO reads)
+// as RGB floats, the first three channels (a grey image repeated into all three). Throws
+// InputError naming the file.
+DecodedImage readLinearImageFileWithOiio(const std::filesystem::path& path);
 
 }  // namespace rasterpipe

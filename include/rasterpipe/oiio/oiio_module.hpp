@@ -31,10 +31,10 @@ namespace rasterpipe {
 
 // Bumped whenever OiioModule changes, so that a module of another build is refused rather
 // than called through a different virtual table. Part of the entry point's name too.
-inline constexpr int kOiioModuleInterfaceVersion = 1;
+inline constexpr int kOiioModuleInterfaceVersion = 2;
 inline constexpr const char* kOiioModuleFileName = "librasterpipe_oiio.so";
 // The module's one exported function; it returns the module's single OiioModule.
-inline constexpr const char* kOiioModuleEntryPoint = "rasterpipe_oiio_module_v1";
+inline constexpr const char* kOiioModuleEntryPoint = "rasterpipe_oiio_module_v2";
 
 class OiioModule {
 public:
@@ -52,6 +52,10 @@ public:
     // Decodes PNG/JPEG/BMP/GIF/WebP bytes into channel values as stored
     // (oiio/oiio_image_decoder.hpp). Throws std::runtime_error saying why it cannot.
     virtual DecodedImage decodeImageBytes(const unsigned char* bytes, std::size_t size) const = 0;
+
+    // Reads a linear-light image file (Radiance .hdr, OpenEXR .exr: an --environment) into
+    // RGB floats as stored. Throws InputError naming the file when it cannot.
+    virtual DecodedImage readLinearImageFile(const std::filesystem::path& path) const = 0;
 
     // `rasterpipe compare` once its command line is parsed (compare/compare_request.hpp):
     // prints its report on standard output. Throws InputError for trouble with one image pair.

@@ -27,6 +27,9 @@ struct ObjectSpaceVertex {
     Vec4f color{1, 1, 1, 1};  // linear-light RGBA (glTF COLOR_0), multiplied with the material
     Vec2f texcoord;          // TEXCOORD_0
     Vec2f texcoord1;         // TEXCOORD_1
+    // glTF TANGENT: xyz unit, w = ±1 the bitangent's handedness; all zero when the mesh has
+    // none (shaders then derive a per-pixel frame, shaders-cpu/surface_normal.hpp).
+    Vec4f tangent{0, 0, 0, 0};
 };
 
 struct ObjectSpaceMesh {

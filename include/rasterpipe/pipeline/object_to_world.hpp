@@ -22,6 +22,10 @@ struct WorldSpaceVertex {
     Vec4f color;
     Vec2f texcoord;
     Vec2f texcoord1;
+    // xyz transformed as a direction (by the upper 3×3, not the normal matrix: a tangent lies
+    // in the surface), w times the sign of det(modelToWorld), so that B = w · cross(N, T)
+    // stays the transformed bitangent under a mirroring transform.
+    Vec4f tangent;
 };
 
 struct WorldSpaceMesh {

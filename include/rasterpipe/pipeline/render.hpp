@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include <rasterpipe/image/framebuffer.hpp>
 #include <rasterpipe/pipeline/object_to_world.hpp>
@@ -24,6 +25,12 @@ namespace rasterpipe {
 
 class PipelineObserver;  // pipeline_observer.hpp
 
+// Which lights light the frame (`--lights`; docs/shading.md, "Default lighting"):
+// File: the scene's lights and environment, or the default lighting when it has neither;
+// Default: the default lighting whatever the scene has (an --environment still replaces the
+// studio environment); None: no light at all (emission and unlit materials only).
+enum class LightSelection { File, Default, None };
+
 struct RenderOptions {
     Precision precision = Precision::Double;
     RasterBackend* backend = nullptr;  // when null, a back end of `backendKind` made for this frame
@@ -31,6 +38,8 @@ struct RenderOptions {
     PipelineObserver* observer = nullptr;  // told what every stage produced (the debugger); none when null
     TextureLodRule textureLod = kDefaultTextureLodRule;  // texture level of detail (scene/texture.hpp)
     bool measureTimes = false;  // time the stages (FrontEndTimes, RasterTimes); a little slower
+    LightSelection lights = LightSelection::File;
+    std::optional<ShadingModel> shading;  // every material drawn by this shader when set (--shader)
 };
 
 // What happened to the triangles of a frame, stage by stage (`--stats`).
@@ -68,8 +77,8 @@ struct RenderResult {
 
 RenderResult renderScene(const Scene& scene, const RenderOptions& options = {});
 
-// The lights a scene without lights gets: a key light from the upper left behind the
-// camera and an ambient term, both fixed to the camera (docs/scene-format.md).
+// The lights the Lambert shader gets in a scene without lights: a key light from the upper
+// left behind the camera and an ambient term, both fixed to the camera (docs/shading.md).
 std::vector<Light> defaultLights(const Camera& camera);
 
 }  // namespace rasterpipe

@@ -4,7 +4,8 @@
 //
 // Implements: the slot layout every stage and shader agrees on, and linear blending.
 // Does not implement: a variable layout per draw (all slots are always carried; at
-// kVaryingCount = 16 floats this costs less than it would to branch on a layout).
+// kVaryingCount = 18 floats this costs less than it would to branch on a layout; a shader's
+// varyingsRead() keeps the back ends from interpolating slots it does not read).
 #pragma once
 
 #include <array>
@@ -14,8 +15,12 @@
 
 namespace rasterpipe {
 
-// The slot layout. Colour is linear-light RGBA; the normal and position are in eye space
-// (camera-relative, hence precise even for a scene far from the world origin).
+// The slot layout. Colour is linear-light RGBA; the normal, tangent and position are in eye
+// space (camera-relative, hence precise even for a scene far from the world origin). The
+// tangent is glTF's TANGENT (§3.7.2.1: xyz a unit vector, w = ±1 the handedness of the
+// bitangent B = w · cross(N, T)); w = 0 at every vertex of a mesh without tangents, so an
+// interpolated |w| < ½ says "no tangent" (the normal-mapping shaders then build a per-pixel
+// frame, shaders-cpu/surface_normal.hpp).
 enum VaryingSlot : int {
     kVaryingColorR = 0,
     kVaryingColorG,
@@ -31,7 +36,11 @@ enum VaryingSlot : int {
     kVaryingEyePositionZ,
     kVaryingTexcoord1U,
     kVaryingTexcoord1V,
-    kVaryingCount = 16,
+    kVaryingTangentX,
+    kVaryingTangentY,
+    kVaryingTangentZ,
+    kVaryingTangentW,
+    kVaryingCount = 18,
 };
 
 // A set of slots, bit s for VaryingSlot s: what a fragment shader reads (fragment_shader.hpp).
@@ -47,6 +56,9 @@ inline constexpr VaryingMask kNormalVaryings =
 inline constexpr VaryingMask kEyePositionVaryings =
     varyingBit(kVaryingEyePositionX) | varyingBit(kVaryingEyePositionY) | varyingBit(kVaryingEyePositionZ);
 
+inline constexpr VaryingMask kTangentVaryings = varyingBit(kVaryingTangentX) | varyingBit(kVaryingTangentY) |
+                                                varyingBit(kVaryingTangentZ) | varyingBit(kVaryingTangentW);
+
 struct Varyings {
     std::array<float, kVaryingCount> values{};
 
@@ -54,6 +66,9 @@ struct Varyings {
     Vec2f texcoord() const { return {values[kVaryingTexcoordU], values[kVaryingTexcoordV]}; }
     Vec2f texcoord1() const { return {values[kVaryingTexcoord1U], values[kVaryingTexcoord1V]}; }
     Vec3f normal() const { return {values[kVaryingNormalX], values[kVaryingNormalY], values[kVaryingNormalZ]}; }
+    Vec4f tangent() const {
+        return {values[kVaryingTangentX], values[kVaryingTangentY], values[kVaryingTangentZ], values[kVaryingTangentW]};
+    }
     Vec3f eyePosition() const {
         return {values[kVaryingEyePositionX], values[kVaryingEyePositionY], values[kVaryingEyePositionZ]};
     }
@@ -75,6 +90,12 @@ struct Varyings {
         values[kVaryingNormalX] = n.x;
         values[kVaryingNormalY] = n.y;
         values[kVaryingNormalZ] = n.z;
+    }
+    void setTangent(Vec4f t) {
+        values[kVaryingTangentX] = t.x;
+        values[kVaryingTangentY] = t.y;
+        values[kVaryingTangentZ] = t.z;
+        values[kVaryingTangentW] = t.w;
     }
     void setEyePosition(Vec3f p) {
         values[kVaryingEyePositionX] = p.x;

@@ -3,24 +3,33 @@
 // everything here is right-handed, in the scene's units, angles in radians.
 #pragma once
 
+#include <limits>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include <rasterpipe/math/mat4.hpp>
 #include <rasterpipe/pipeline/mesh.hpp>
 #include <rasterpipe/scene/camera.hpp>
+#include <rasterpipe/scene/environment_light.hpp>
 #include <rasterpipe/scene/material.hpp>
 
 namespace rasterpipe {
 
+// A light as KHR_lights_punctual defines it (and the ambient light of JSON scenes).
+// Intensity: lux for directional lights, candela for point and spot lights (the
+// metallic-roughness shader); the Lambert shader takes it as the illuminance it brings.
 struct Light {
-    enum class Kind { Directional, Point, Ambient };
+    enum class Kind { Directional, Point, Spot, Ambient };
     Kind kind = Kind::Directional;
-    Vec3d direction{0, 0, -1};  // world space, the direction the light travels (directional)
-    Vec3d position{0, 0, 0};    // world space (point)
+    Vec3d direction{0, 0, -1};  // world space, unit: the direction the light travels (directional, spot)
+    Vec3d position{0, 0, 0};    // world space (point, spot)
     Vec3f color{1, 1, 1};       // linear light
     float intensity = 1;
+    double range = std::numeric_limits<double>::infinity();  // point, spot: the range window's end
+    double innerConeAngle = 0;                        // spot, radians
+    double outerConeAngle = std::numbers::pi / 4;     // spot, radians
 };
 
 struct MeshInstance {
@@ -34,8 +43,13 @@ struct Scene {
     std::string sourcePath;  // for messages
     std::vector<MeshInstance> instances;
     Camera camera;
-    // When empty, the renderer adds the documented default lights (docs/scene-format.md).
+    // When empty (and there is no environment), the renderer uses the documented default
+    // lighting (docs/shading.md, "Default lighting").
     std::vector<Light> lights;
+    // Image-based lighting (--environment), none when null; with `environmentBackground`
+    // the environment is also drawn behind the scene.
+    std::shared_ptr<const EnvironmentLight> environment;
+    bool environmentBackground = false;
     Vec4f background{0, 0, 0, 1};  // linear light, straight alpha
     int width = 640, height = 480;
     int samples = 1;
