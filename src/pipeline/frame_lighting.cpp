@@ -39,7 +39,8 @@ const EnvironmentLight& studioEnvironment() {
     return studio;
 }
 
-FrameLighting lightFrame(const Scene& scene, LightSelection selection, const Mat4d& worldToEye) {
+FrameLighting lightFrame(const Scene& scene, LightSelection selection, const Mat4d& worldToEye,
+                         bool metallicRoughnessDrawn) {
     FrameLighting lighting;
     ShadingContext& pbr = lighting.metallicRoughness;
     pbr.eyeToWorld = Mat3f(scene.camera.cameraToWorld.upperLeft3x3());
@@ -55,7 +56,8 @@ FrameLighting lightFrame(const Scene& scene, LightSelection selection, const Mat
     // The default lighting (docs/shading.md): Lambert keeps its historic camera-fixed rig;
     // the metallic-roughness shader gets the studio environment (or the --environment).
     lighting.lambertLights = lightsInEyeSpace(defaultLights(scene.camera), worldToEye);
-    pbr.environment = scene.environment ? scene.environment.get() : &studioEnvironment();
+    if (scene.environment) pbr.environment = scene.environment.get();
+    else if (metallicRoughnessDrawn) pbr.environment = &studioEnvironment();  // prefiltered only when needed
     return lighting;
 }
 

@@ -23,7 +23,10 @@ struct FrameLighting {
     ShadingContext metallicRoughness;
 };
 
-FrameLighting lightFrame(const Scene& scene, LightSelection selection, const Mat4d& worldToEye);
+// `metallicRoughnessDrawn`: some instance is drawn by the metallic-roughness shader (the
+// studio environment is built only then).
+FrameLighting lightFrame(const Scene& scene, LightSelection selection, const Mat4d& worldToEye,
+                         bool metallicRoughnessDrawn);
 
 std::vector<EyeSpaceLight> lightsInEyeSpace(const std::vector<Light>& lights, const Mat4d& worldToEye);
 

@@ -196,7 +196,10 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
     const Viewport viewport{scene.width, scene.height};
     const Mat4d worldToEye = scene.camera.worldToEye();
     const Mat4d eyeToClip = scene.camera.projection(static_cast<double>(scene.width) / scene.height);
-    const FrameLighting lighting = lightFrame(scene, options.lights, worldToEye);
+    bool metallicRoughnessDrawn = false;
+    for (const MeshInstance& instance : scene.instances)
+        metallicRoughnessDrawn |= options.shading.value_or(instance.material.shading) == ShadingModel::MetallicRoughness;
+    const FrameLighting lighting = lightFrame(scene, options.lights, worldToEye, metallicRoughnessDrawn);
     if (scene.environmentBackground && scene.environment && options.lights != LightSelection::None) {
         drawEnvironmentBackground(*scene.environment, scene.camera, worldToEye, eyeToClip, result.framebuffer);
     }

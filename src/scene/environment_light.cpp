@@ -18,8 +18,8 @@ namespace {
 constexpr double kPiD = std::numbers::pi;
 constexpr int kPyramidWidth = 512;       // level 0 of the pyramid is at most this wide
 constexpr int kPyramidSmallestWidth = 8;
-constexpr int kPrefilterSamples = 96;    // GGX samples per prefiltered texel
-constexpr int kLevelOneWidth = 256;      // prefiltered level 1; halved per level, ≥ 32 wide
+constexpr int kPrefilterSamples = 64;    // GGX samples per prefiltered texel
+constexpr int kLevelOneWidth = 128;      // prefiltered level 1; halved per level, ≥ 32 wide
 
 // The unit direction at the centre of texel (x, y) of a w × h equirectangular image.
 Vec3f texelDirection(int x, int y, int w, int h) {
