@@ -122,8 +122,8 @@ TextureBinding readTextureInfo(const tinygltf::Model& model, const Info& info, b
 
 }  // namespace
 
-// FLIP: Lambert until the metallic-roughness shader is the default.
-constexpr ShadingModel kDefaultGltfShading = ShadingModel::Lambert;
+// Every glTF material without KHR_materials_unlit is the metallic-roughness material (§3.9.2).
+constexpr ShadingModel kDefaultGltfShading = ShadingModel::MetallicRoughness;
 
 Material readMaterial(const tinygltf::Model& model, int index, const ImageDecoder& images, const std::string& file,
                       std::vector<std::string>& warnings) {
