@@ -21,6 +21,7 @@
 #include <rasterpipe/scene/scene_file.hpp>
 
 #include "arguments.hpp"
+#include "shading_arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "frame_timing.hpp"
@@ -47,7 +48,7 @@ options:
   --width W, --height H    image size in pixels (1..16384), as for render (default: the scene's)
   --samples N              samples per pixel: 1, 2, 4, 8 or 16 (default: the scene's)
   --frames N               frames timed after the warm-up frame (default 10)
-)" + std::string(kBackendOptionsUsage) + R"(  --scene N                glTF: bench scene N instead of the default scene
+)" + std::string(kShadingOptionsUsage) + std::string(kBackendOptionsUsage) + R"(  --scene N                glTF: bench scene N instead of the default scene
   --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
 
 exit codes: 0 measured, 2 bad input, 3 internal error
@@ -56,6 +57,7 @@ exit codes: 0 measured, 2 bad input, 3 internal error
 struct BenchOptions {
     BenchArguments bench;
     BackendOptions backend;
+    ShadingArguments shading;  // tone mapping is not part of a bench frame (no image is written)
 };
 
 BenchOptions parseBenchArguments(const Arguments& args) {
@@ -64,6 +66,7 @@ BenchOptions parseBenchArguments(const Arguments& args) {
     while (!cursor.done()) {
         std::string word = cursor.next();
         if (takeBenchArgument(cursor, word, o.bench)) continue;
+        if (parseShadingOption(word, cursor, o.shading)) continue;
         if (!parseBackendOption(word, cursor, o.backend)) throw InputError("", word, "unknown option (see 'rasterpipe bench --help')");
     }
     if (o.bench.scene.path.empty()) throw InputError("", "", "no scene given (see 'rasterpipe bench --help')");
@@ -90,6 +93,7 @@ int runBench(const Arguments& args) {
     std::unique_ptr<RasterBackend> backend = makeRasterBackend(o.backend.backend);
     RenderOptions renderOptions;
     renderOptions.backend = backend.get();
+    applyShadingArguments(o.shading, scene, renderOptions);
 
     std::uint64_t triangles = 0;
     bool first = true;

@@ -19,6 +19,7 @@
 #include <rasterpipe/scene/scene_file.hpp>
 
 #include "arguments.hpp"
+#include "shading_arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 
@@ -52,6 +53,8 @@ options:
                            tiled one renders the same frame, bit for bit (said on stderr)
   --threads N              as for render
   --scene N, --camera N|NAME   glTF: as for render
+  --lights, --shader, --environment…   as for render (the final pixel value is
+                           reported before tone mapping: linear, sRGB-encoded, clamped)
 
 exit codes: 0 traced, 2 bad input (a pixel outside the image, no such triangle), 3 internal error
 )";
@@ -62,6 +65,7 @@ struct TraceOptions {
     std::optional<std::string> output;
     TextureLodRule textureLod = kDefaultTextureLodRule;
     BackendOptions backend;
+    ShadingArguments shading;
     bool json = false;
 };
 
@@ -76,6 +80,7 @@ TraceOptions parseTraceArguments(const Arguments& args) {
         else if (word == "--json") o.json = true;
         else if (word == "-o" || word == "--output") o.output = cursor.valueFor(word);
         else if (parseBackendOption(word, cursor, o.backend)) continue;
+        else if (parseShadingOption(word, cursor, o.shading)) continue;
         else if (word == "--texture-lod") o.textureLod = ArgumentCursor::parseTextureLodRule(word, cursor.valueFor(word));
         else throw InputError("", word, "unknown option (see 'rasterpipe trace --help')");
     }
@@ -122,6 +127,7 @@ int runTrace(const Arguments& args) {
     options.observer = &tracer;
     options.textureLod = o.textureLod;
     options.backend = &tracer;
+    applyShadingArguments(o.shading, scene, options);
     RenderResult traced = renderScene(scene, options);
     if (o.backend.backend != RasterBackendKind::Reference) {
         // The tracer steps through the reference back end; the frame the user asked about is
@@ -129,6 +135,8 @@ int runTrace(const Arguments& args) {
         RenderOptions plain;
         plain.backendKind = o.backend.backend;
         plain.textureLod = o.textureLod;
+        plain.lights = options.lights;
+        plain.shading = options.shading;
         bool identical = renderScene(scene, plain).framebuffer.identicalTo(traced.framebuffer);
         std::cerr << "rasterpipe trace: traced with the reference back end, which the tracer steps through; the "
                   << rasterBackendName(o.backend.backend) << " back end renders this frame "
