@@ -30,4 +30,21 @@ bool alphaModeDiscards(const Material& material, float alpha);
 // Alpha as written: 1 for OPAQUE (§3.9.4: "the alpha value is ignored").
 float alphaModeOutput(const Material& material, float alpha);
 
+// The loop of the lit shaders: the base colour of every lane (materialBaseColors), the
+// alpha mode's discard, and out.color = shadeLane(lane, base) for each live lane that stays.
+template <class ShadeLane>
+void shadeLitLanes(const Material& material, const FragmentBatch& batch, FragmentBatchOutput& out,
+                   ShadeLane&& shadeLane) {
+    materialBaseColors(material, batch, out);
+    for (int lane = 0; lane < batch.laneCount(); ++lane) {
+        if (!batch.isLive(lane)) continue;
+        Vec4f base = out.colorOf(lane);
+        if (alphaModeDiscards(material, base.w)) {
+            out.discardMask |= 1u << lane;
+            continue;
+        }
+        out.setColor(lane, shadeLane(lane, base));
+    }
+}
+
 }  // namespace rasterpipe

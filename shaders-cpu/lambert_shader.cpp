@@ -11,16 +11,7 @@ VaryingMask LambertShader::varyingsRead() const {
 }
 
 void LambertShader::shade(const FragmentBatch& batch, FragmentBatchOutput& out) const {
-    materialBaseColors(material_, batch, out);
-    for (int lane = 0; lane < batch.laneCount(); ++lane) {
-        if (!batch.isLive(lane)) continue;
-        Vec4f base = out.colorOf(lane);
-        if (alphaModeDiscards(material_, base.w)) {
-            out.discardMask |= 1u << lane;
-            continue;
-        }
-        out.setColor(lane, shadeLane(batch.laneInput(lane), base));
-    }
+    shadeLitLanes(material_, batch, out, [&](int lane, Vec4f base) { return shadeLane(batch.laneInput(lane), base); });
 }
 
 Vec4f LambertShader::shadeLane(const FragmentInput& input, Vec4f base) const {

@@ -33,19 +33,12 @@ VaryingMask MetallicRoughnessShader::varyingsRead() const {
 }
 
 void MetallicRoughnessShader::shade(const FragmentBatch& batch, FragmentBatchOutput& out) const {
-    materialBaseColors(material_, batch, out);
     Vec3f normals[kMaxBatchLanes];
     shadingNormals(material_, batch, normals);
-    for (int lane = 0; lane < batch.laneCount(); ++lane) {
-        if (!batch.isLive(lane)) continue;
-        Vec4f base = out.colorOf(lane);
-        if (alphaModeDiscards(material_, base.w)) {
-            out.discardMask |= 1u << lane;
-            continue;
-        }
+    shadeLitLanes(material_, batch, out, [&](int lane, Vec4f base) {
         Vec3f c = shadeLane(batch.laneInput(lane), base.xyz(), normals[lane]);
-        out.setColor(lane, {c.x, c.y, c.z, alphaModeOutput(material_, base.w)});
-    }
+        return Vec4f{c, alphaModeOutput(material_, base.w)};
+    });
 }
 
 Vec3f MetallicRoughnessShader::shadeLane(const FragmentInput& input, Vec3f baseColor, Vec3f n) const {
