@@ -20,6 +20,7 @@
 #include <rasterpipe/scene/scene_file.hpp>
 
 #include "arguments.hpp"
+#include "shading_arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "scene_warnings.hpp"
@@ -54,6 +55,8 @@ options:
                            tiled one renders the same frame, bit for bit (said on stderr)
   --threads N              as for render
   --scene N, --camera N|NAME   glTF: as for render
+  --lights, --shader, --environment…   as for render (the final pixel value is
+                           reported before tone mapping: linear, sRGB-encoded, clamped)
 )" + std::string(kInputOptionsUsage) + R"(
 exit codes: 0 traced, 2 bad input or usage (a pixel outside the image, no such triangle), or
 over a limit, 3 internal error (and when the back ends disagree), 4 the OpenImageIO module is
@@ -66,6 +69,7 @@ struct TraceOptions {
     std::optional<std::string> output;
     TextureLodRule textureLod = kDefaultTextureLodRule;
     BackendOptions backend;
+    ShadingArguments shading;
     bool json = false;
 };
 
@@ -80,6 +84,7 @@ TraceOptions parseTraceArguments(const Arguments& args) {
         else if (word == "--json") o.json = true;
         else if (word == "-o" || word == "--output") o.output = cursor.valueFor(word);
         else if (parseBackendOption(word, cursor, o.backend)) continue;
+        else if (parseShadingOption(word, cursor, o.shading)) continue;
         else if (word == "--texture-lod") o.textureLod = ArgumentCursor::parseTextureLodRule(word, cursor.valueFor(word));
         else throw InputError("", word, "unknown option (see 'rasterpipe trace --help')");
     }
@@ -130,6 +135,7 @@ int runTrace(const Arguments& args) {
     options.textureLod = o.textureLod;
     options.backend = &tracer;
     options.memory = &budget;
+    applyShadingArguments(o.shading, scene, options);
     RenderResult traced = renderScene(scene, options);
     printRenderWarnings("trace", scene, traced.counts);
     if (o.backend.backend != RasterBackendKind::Reference) {
@@ -141,6 +147,8 @@ int runTrace(const Arguments& args) {
         // The traced frame stays alive beside this one.
         budget.charge(estimateRenderMemory(scene).framebuffer, "the traced frame", scene.sourcePath, "");
         plain.memory = &budget;
+        plain.lights = options.lights;
+        plain.shading = options.shading;
         bool identical = renderScene(scene, plain).framebuffer.identicalTo(traced.framebuffer);
         std::cerr << "rasterpipe trace: traced with the reference back end, which the tracer steps through; the "
                   << rasterBackendName(o.backend.backend) << " back end renders this frame "

@@ -151,12 +151,9 @@ void ImageDecoder::decode(int imageIndex, const std::string& name, const unsigne
         if (sized) checkTextureSize(imageIndex, width, height);
         DecodedImage decoded = decodeImageBytes(bytes, size);
         if (!sized) checkTextureSize(imageIndex, decoded.width, decoded.height);
-        auto texture = std::make_shared<Texture>();
-        texture->name = name;
-        // Every texture rasterpipe samples (base colour, emissive) is sRGB-encoded (§3.9.2, §3.9.3).
-        texture->levels.push_back(textureLevelFrom(decoded, true));
-        buildMipChain(*texture);
-        textures_[imageIndex] = std::move(texture);
+        // Kept decoded: the sRGB and the linear texture are built when first asked for.
+        decoded_[imageIndex] = std::move(decoded);
+        names_[imageIndex] = name;
     } catch (const InputError&) {
         // A limit: the whole file is refused, after tinygltf has returned.
         overLimit_ = std::current_exception();
@@ -172,7 +169,7 @@ void ImageDecoder::decode(int imageIndex, const std::string& name, const unsigne
 void ImageDecoder::finish(const tinygltf::Model& model) {
     for (std::size_t i = 0; i < model.images.size(); ++i) {
         const int index = static_cast<int>(i);
-        if (textures_.count(index) || failures_.count(index)) continue;
+        if (decoded_.count(index) || failures_.count(index)) continue;
         const tinygltf::Image& image = model.images[i];
         if (image.bufferView >= 0) {
             // Checked here; an image view that leaves its buffer is an error of the file.
@@ -201,9 +198,18 @@ void ImageDecoder::finish(const tinygltf::Model& model) {
     if (moduleUnavailable_) std::rethrow_exception(moduleUnavailable_);
 }
 
-std::shared_ptr<const Texture> ImageDecoder::texture(int index) const {
-    auto it = textures_.find(index);
-    return it == textures_.end() ? nullptr : it->second;
+std::shared_ptr<const Texture> ImageDecoder::texture(int index, bool srgb) const {
+    auto cached = textures_.find({index, srgb});
+    if (cached != textures_.end()) return cached->second;
+    auto image = decoded_.find(index);
+    if (image == decoded_.end()) return nullptr;
+    auto texture = std::make_shared<Texture>();
+    auto name = names_.find(index);
+    if (name != names_.end()) texture->name = name->second;
+    texture->levels.push_back(textureLevelFrom(image->second, srgb));
+    buildMipChain(*texture);
+    textures_[{index, srgb}] = texture;
+    return texture;
 }
 
 std::string ImageDecoder::failure(int index) const {
