@@ -16,11 +16,10 @@ namespace rasterpipe::gltf {
 namespace {
 
 // The attributes rasterpipe reads; every other one gets a warning saying why it is ignored.
-const char* const kReadAttributes[] = {"POSITION", "NORMAL", "COLOR_0", "TEXCOORD_0", "TEXCOORD_1"};
+const char* const kReadAttributes[] = {"POSITION", "NORMAL", "TANGENT", "COLOR_0", "TEXCOORD_0", "TEXCOORD_1"};
 
 std::string whyIgnored(const std::string& name) {
     if (name.rfind("JOINTS_", 0) == 0 || name.rfind("WEIGHTS_", 0) == 0) return "skinning is not implemented";
-    if (name == "TANGENT") return "normal maps are not implemented";
     if (name.rfind("TEXCOORD_", 0) == 0) return "only TEXCOORD_0 and TEXCOORD_1 are read";
     if (name.rfind("COLOR_", 0) == 0) return "only COLOR_0 is read";
     if (!name.empty() && name[0] == '_') return "an application-specific attribute (glTF 2.0 §3.7.2.1)";
@@ -129,7 +128,8 @@ std::shared_ptr<ObjectSpaceMesh> readPrimitive(const tinygltf::Model& model, con
     if (primitive.attributes.count("TANGENT")) {
         // §3.7.2.1: XYZW, xyz normalised, w = ±1 the bitangent's handedness. A w that is not ±1
         // is taken by its sign (exporters write ±1; 0 would mean "no tangent" downstream).
-        AccessorValues tangents = readAttribute(model, primitive, "TANGENT", {4}, n, file, place);
+        AccessorValues tangents = readAttribute(model, primitive, "TANGENT", {4}, n, file, place, input);
+        markNonFinite(tangents, place + ".attributes.TANGENT", bad, firstBad);
         for (std::size_t i = 0; i < n; ++i) {
             mesh->vertices[i].tangent = {static_cast<float>(tangents.at(i, 0)), static_cast<float>(tangents.at(i, 1)),
                                          static_cast<float>(tangents.at(i, 2)), tangents.at(i, 3) < 0 ? -1.0f : 1.0f};
