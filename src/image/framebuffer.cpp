@@ -20,6 +20,13 @@ Framebuffer::Framebuffer(int width, int height, int samplesPerPixel)
       color_(static_cast<std::size_t>(width) * height * samplesPerPixel),
       depth_(static_cast<std::size_t>(width) * height * samplesPerPixel, 1.0f) {}
 
+Framebuffer::Framebuffer(int width, int height, int samplesPerPixel, Vec4f linearColor, float depth)
+    : width_(width),
+      height_(height),
+      samples_(samplesPerPixel),
+      color_(static_cast<std::size_t>(width) * height * samplesPerPixel, linearColor),
+      depth_(static_cast<std::size_t>(width) * height * samplesPerPixel, depth) {}
+
 void Framebuffer::clear(Vec4f linearColor, float depth) {
     std::fill(color_.begin(), color_.end(), linearColor);
     std::fill(depth_.begin(), depth_.end(), depth);

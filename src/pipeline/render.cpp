@@ -223,8 +223,7 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
         ownBackend = makeRasterBackend(options.backendKind);
         backend = ownBackend.get();
     }
-    RenderResult result{Framebuffer(scene.width, scene.height, scene.samples), {}, {}};
-    result.framebuffer.clear(scene.background);
+    RenderResult result{Framebuffer(scene.width, scene.height, scene.samples, scene.background), {}, {}};
 
     const Viewport viewport{scene.width, scene.height};
     const Mat4d worldToEye = scene.camera.worldToEye();

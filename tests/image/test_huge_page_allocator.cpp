@@ -37,5 +37,24 @@ TEST(HugePageAllocator, SmallBlocksAreOrdinaryAndGrowingCrossesOver) {
     EXPECT_EQ(reinterpret_cast<std::uintptr_t>(values.data()) % kTwoMiB, 0u);
 }
 
+// A released block is handed to the next allocation of the same rounded size (no fresh pages
+// to fault in), and only to that: a block of another size is a new one. Two blocks alive at
+// once never share memory.
+TEST(HugePageAllocator, ReleasedBlocksAreReusedForTheSameSizeOnly) {
+    constexpr std::size_t kBytes = std::size_t{6} << 20;
+    void* first = allocateHugePageBlock(kBytes);
+    releaseHugePageBlock(first, kBytes);
+    void* again = allocateHugePageBlock(kBytes - 1000);  // rounds up to the same 6 MiB
+    EXPECT_EQ(again, first);
+    void* other = allocateHugePageBlock(kBytes);  // `again` is alive: not the same block
+    EXPECT_NE(other, again);
+    void* larger = allocateHugePageBlock(kBytes * 2);
+    EXPECT_NE(larger, again);
+    EXPECT_NE(larger, other);
+    releaseHugePageBlock(again, kBytes);
+    releaseHugePageBlock(other, kBytes);
+    releaseHugePageBlock(larger, kBytes * 2);
+}
+
 }  // namespace
 }  // namespace rasterpipe

@@ -34,6 +34,8 @@ struct Srgb8Image {
 class Framebuffer {
 public:
     Framebuffer(int width, int height, int samplesPerPixel);
+    // Cleared to `linearColor` and `depth` as it is made (one pass over the memory, not two).
+    Framebuffer(int width, int height, int samplesPerPixel, Vec4f linearColor, float depth = 1.0f);
 
     int width() const { return width_; }
     int height() const { return height_; }

@@ -8,7 +8,12 @@
 // touches 5 MiB of framebuffer — 1,300 faults, 20–40 ms, more than everything else in the
 // process (docs/performance.md, "Start-up").
 //
-// Not here: smaller blocks (std::allocator), any pooling or reuse between renders.
+// Reuse: a released block is kept (up to kKeptHugePageBlocks of them, kKeptHugePageBytes in
+// all) and handed to the next allocation of the same rounded size, so that a program that
+// renders frame after frame (bench, a sequence) pays the kernel for zeroed pages once, not per
+// frame. At 1920×1080 the framebuffer's 41 MB cost 10–15 ms of page clearing per frame here.
+//
+// Not here: smaller blocks (std::allocator), returning kept blocks to the system before exit.
 #pragma once
 
 #include <cstddef>
