@@ -453,6 +453,10 @@ void TiledBackend::drawTileHidingSurfaces(int tile, std::span<const ScreenTriang
     const PixelRect tileRect = grid.rect(tile);
     const PixelRect drawable = intersect(tileRect, {0, 0, grid.width - 1, grid.height - 1});
     const int tiles = grid.count();
+    bool anyTriangle = false;
+    for (int slice = 0; slice < kBinningSlices && !anyTriangle; ++slice)
+        anyTriangle = !bins_[static_cast<std::size_t>(slice) * tiles + tile].empty();
+    if (!anyTriangle) return;
     // Per pixel of the tile: the chunk index of the triangle whose fragment passed last.
     std::uint32_t winners[kTileSize * kTileSize];
     std::fill(std::begin(winners), std::end(winners), kNoWinner);
@@ -544,8 +548,11 @@ RasterStatistics TiledBackend::drawChunks(std::span<const ScreenTriangle> triang
     const TileGrid grid(target.width(), target.height());
     const bool measureTimes = !triangles.empty() && stateOf(0).measureTimes;
     tileStatistics_.assign(static_cast<std::size_t>(grid.count()), RasterStatistics{});
-    for (std::size_t first = 0; first < triangles.size(); first += kTrianglesPerChunk) {
-        std::span<const ScreenTriangle> chunk = triangles.subspan(first, std::min(kTrianglesPerChunk, triangles.size() - first));
+    // Held-back draws in one chunk (at most kMaxHeldBackTriangles): each chunk is a pass of
+    // depth, then shading, over every tile.
+    const std::size_t chunkSize = hideSurfaces ? kMaxHeldBackTriangles : kTrianglesPerChunk;
+    for (std::size_t first = 0; first < triangles.size(); first += chunkSize) {
+        std::span<const ScreenTriangle> chunk = triangles.subspan(first, std::min(chunkSize, triangles.size() - first));
         auto start = StageClock::now();
         setUpChunk(chunk);
         auto binStart = StageClock::now();
