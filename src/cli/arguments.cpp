@@ -106,6 +106,10 @@ bool parseBackendOption(const std::string& word, ArgumentCursor& cursor, Backend
         options.backend = ArgumentCursor::parseRasterBackend(word, cursor.valueFor(word));
     } else if (word == "--threads") {
         options.threads = ArgumentCursor::parseThreadCount(word, cursor.valueFor(word));
+    } else if (word == "--hidden-surface-removal") {
+        const std::string value = cursor.valueFor(word);
+        if (value != "on" && value != "off") throw InputError("", word, "expected on or off, got '" + value + "'");
+        options.hideSurfaces = value == "on";
     } else {
         return false;
     }

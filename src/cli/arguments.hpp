@@ -85,6 +85,7 @@ private:
 struct BackendOptions {
     RasterBackendKind backend = kDefaultRasterBackend;
     int threads = 0;  // 0: every core
+    bool hideSurfaces = true;  // --hidden-surface-removal
 };
 
 // The help text of BackendOptions, the same for every command.
@@ -95,6 +96,10 @@ inline constexpr const char* kBackendOptionsUsage =
                            bounding box, one at a time: the definition the tiled one is
                            checked against (docs/performance.md)
   --threads N              use at most N threads (default: every core)
+  --hidden-surface-removal on|off
+                           tiled: shade only the fragments of opaque draws that stay
+                           visible (default on; the picture is the same either way, off
+                           measures shading every fragment, docs/performance.md)
 )";
 
 // Consumes `word` (and its value) when it is one of BackendOptions; false otherwise.

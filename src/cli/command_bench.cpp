@@ -97,6 +97,7 @@ int runBench(const Arguments& args) {
     std::unique_ptr<RasterBackend> backend = makeRasterBackend(o.backend.backend);
     RenderOptions renderOptions;
     renderOptions.backend = backend.get();
+    renderOptions.hideSurfaces = o.backend.hideSurfaces;
     renderOptions.memory = &budget;
     applyShadingArguments(o.shading, scene, renderOptions);
 

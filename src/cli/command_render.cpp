@@ -148,6 +148,7 @@ int runRender(const Arguments& args) {
     ThreadLimit threadLimit(o.backend.threads);
     RenderOptions renderOptions;
     renderOptions.backendKind = o.backend.backend;
+    renderOptions.hideSurfaces = o.backend.hideSurfaces;
     renderOptions.precision = o.precision;
     renderOptions.textureLod = o.textureLod;
     renderOptions.measureTimes = o.stats;

@@ -264,7 +264,8 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
     std::deque<UnlitShader> unlitShaders;
     std::deque<LambertShader> lambertShaders;
     std::deque<MetallicRoughnessShader> metallicRoughnessShaders;
-    if (!observer) backend->beginFrame(result.framebuffer);
+    const bool asFrame = !observer && options.hideSurfaces;
+    if (asFrame) backend->beginFrame(result.framebuffer);
     for (const MeshInstance* instance : order) {
         const Material& material = instance->material;
         DrawState state;
@@ -308,7 +309,7 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
         }
         if (observer) observer->onInstanceEnd(static_cast<std::size_t>(instance - scene.instances.data()));
     }
-    if (!observer) result.counts.raster += backend->endFrame(result.framebuffer);
+    if (asFrame) result.counts.raster += backend->endFrame(result.framebuffer);
     if (observer) observer->onFrameEnd(result.framebuffer);
     return result;
 }

@@ -19,3 +19,7 @@ set_tests_properties(cli.bench_command PROPERTIES LABELS cli)
 add_test(NAME cli.hostile_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_input.sh $<TARGET_FILE:rasterpipe> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.hostile_input PROPERTIES LABELS cli)
+# --hidden-surface-removal on|off: the same picture, fewer fragments shaded (docs/performance.md).
+add_test(NAME cli.hidden_surface_option
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hidden_surface_option.sh $<TARGET_FILE:rasterpipe>)
+set_tests_properties(cli.hidden_surface_option PROPERTIES LABELS cli)

@@ -36,6 +36,9 @@ struct RenderOptions {
     Precision precision = Precision::Double;
     RasterBackend* backend = nullptr;  // when null, a back end of `backendKind` made for this frame
     RasterBackendKind backendKind = kDefaultRasterBackend;
+    // Draw the frame as one (RasterBackend::beginFrame): the tiled back end then shades only
+    // the visible fragments of opaque draws. The picture is the same either way.
+    bool hideSurfaces = true;
     PipelineObserver* observer = nullptr;  // told what every stage produced (the debugger); none when null
     TextureLodRule textureLod = kDefaultTextureLodRule;  // texture level of detail (scene/texture.hpp)
     bool measureTimes = false;  // time the stages (FrontEndTimes, RasterTimes); a little slower
