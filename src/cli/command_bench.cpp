@@ -5,8 +5,10 @@
 // Implements: the options, and what one frame is: one renderScene call, vertex stages to the
 // last shaded fragment, its framebuffer's allocation and clear included (the loop and the
 // line are frame_timing.hpp's, shared with the llvmpipe comparator).
-// Does not implement: per-stage times (--stats), resolving, encoding or writing the image
-// (nothing leaves the process but the line), or asserting anything about the times.
+// With --stats, the last timed frame's stage times and counts go to standard error (standard
+// output stays the one line).
+// Does not implement: resolving, encoding or writing the image (nothing leaves the process
+// but the line and the statistics), or asserting anything about the times.
 #include <chrono>
 #include <cstdint>
 #include <iostream>
@@ -24,6 +26,7 @@
 #include "shading_arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "frame_statistics.hpp"
 #include "frame_timing.hpp"
 #include "scene_warnings.hpp"
 
@@ -49,6 +52,10 @@ options:
   --width W, --height H    image size in pixels (1..16384), as for render (default: the scene's)
   --samples N              samples per pixel: 1, 2, 4, 8 or 16 (default: the scene's)
   --frames N               frames timed after the warm-up frame (default 10)
+  --stats                  after the line, on standard error: the last frame's time per
+                           stage and its counts, as render --stats prints them (resolve,
+                           encode and write are not part of a bench frame: 0); timing the
+                           stages reads the clock once per fragment batch
 )" + std::string(kShadingOptionsUsage) + std::string(kBackendOptionsUsage) + R"(  --scene N                glTF: bench scene N instead of the default scene
   --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
 )" + std::string(kInputOptionsUsage) + R"(
@@ -60,6 +67,7 @@ struct BenchOptions {
     BenchArguments bench;
     BackendOptions backend;
     ShadingArguments shading;  // tone mapping is not part of a bench frame (no image is written)
+    bool stats = false;
 };
 
 BenchOptions parseBenchArguments(const Arguments& args) {
@@ -68,6 +76,10 @@ BenchOptions parseBenchArguments(const Arguments& args) {
     while (!cursor.done()) {
         std::string word = cursor.next();
         if (takeBenchArgument(cursor, word, o.bench)) continue;
+        if (word == "--stats") {
+            o.stats = true;
+            continue;
+        }
         if (parseShadingOption(word, cursor, o.shading)) continue;
         if (!parseBackendOption(word, cursor, o.backend)) throw InputError("", word, "unknown option (see 'rasterpipe bench --help')");
     }
@@ -100,10 +112,13 @@ int runBench(const Arguments& args) {
     renderOptions.hideSurfaces = o.backend.hideSurfaces;
     renderOptions.memory = &budget;
     applyShadingArguments(o.shading, scene, renderOptions);
+    renderOptions.measureTimes = o.stats;
 
     std::uint64_t triangles = 0;
     bool first = true;
     BenchReport report;
+    PipelineCounts lastCounts;  // of the last frame, for --stats (the framebuffer is not kept)
+    FrontEndTimes lastTimes;
     report.frameMs = timeFrames(o.bench.frames, [&] {
         RenderResult result = renderScene(scene, renderOptions);
         // Every frame draws the same scene: a different count would mean that the loop
@@ -114,6 +129,8 @@ int runBench(const Arguments& args) {
         }
         else if (result.counts.trianglesSubmitted != triangles) throw std::logic_error("frames submitted different triangle counts");
         first = false;
+        lastCounts = result.counts;
+        lastTimes = result.times;
     });
     report.triangles = triangles;
     report.width = scene.width;
@@ -121,7 +138,8 @@ int runBench(const Arguments& args) {
     report.threads = threadLimit.threads();
     report.backend = rasterBackendName(o.backend.backend);
     report.loadMs = loadMs;
-    std::cout << formatBenchReport(report);
+    std::cout << formatBenchReport(report) << std::flush;
+    if (o.stats) printFrameStatistics(std::cerr, lastCounts, lastTimes, OutputTimes{});
     return kExitSuccess;
 }
 

@@ -15,10 +15,10 @@ std::string milliseconds(double ms) {
 
 }  // namespace
 
-void printFrameStatistics(std::ostream& out, const RenderResult& frame, const OutputTimes& output) {
-    const PipelineCounts& c = frame.counts;
+void printFrameStatistics(std::ostream& out, const PipelineCounts& c, const FrontEndTimes& times,
+                          const OutputTimes& output) {
     const RasterTimes& r = c.raster.times;
-    out << "stages (ms): vertex " << milliseconds(frame.times.vertexMs) << ", clip " << milliseconds(frame.times.clipMs)
+    out << "stages (ms): vertex " << milliseconds(times.vertexMs) << ", clip " << milliseconds(times.clipMs)
         << ", setup " << milliseconds(r.setupMs) << ", bin " << milliseconds(r.binMs) << ", raster "
         << milliseconds(r.rasterMs) << " (of which shade " << milliseconds(r.shadeMs) << ", summed over threads)"
         << ", resolve " << milliseconds(output.resolveMs) << ", encode " << milliseconds(output.encodeMs) << ", write "

@@ -16,6 +16,10 @@ struct OutputTimes {
 };
 
 // Prints three lines: stage times, triangle counts, fragment counts.
-void printFrameStatistics(std::ostream& out, const RenderResult& frame, const OutputTimes& output);
+void printFrameStatistics(std::ostream& out, const PipelineCounts& counts, const FrontEndTimes& times,
+                          const OutputTimes& output);
+inline void printFrameStatistics(std::ostream& out, const RenderResult& frame, const OutputTimes& output) {
+    printFrameStatistics(out, frame.counts, frame.times, output);
+}
 
 }  // namespace rasterpipe::cli

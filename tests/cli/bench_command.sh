@@ -92,5 +92,17 @@ expect_bad camera-on-json "--scene and --camera are for glTF files" "$scene" --c
 cases=$((cases + 1))
 if "$rasterpipe" bench --help | grep -q "ms_per_frame_median"; then echo "ok   help"; else fail "help does not describe the line"; fi
 
+# --stats: the line alone on standard output; the last frame's stages and counts on standard
+# error, with the scene's 42 triangles in.
+cases=$((cases + 1))
+"$rasterpipe" bench "$work/scene.json" --frames 2 --stats > "$work/stats.out" 2> "$work/stats.err"
+if [ "$(wc -l < "$work/stats.out")" -eq 1 ] && [[ $(cat "$work/stats.out") =~ $line_pattern ]] &&
+   grep -q "^stages (ms): vertex " "$work/stats.err" && grep -q "^triangles: 42 in," "$work/stats.err" &&
+   grep -q "^fragments: [0-9]* shaded" "$work/stats.err"; then
+  echo "ok   stats"
+else
+  fail "stats: stdout $(cat "$work/stats.out") / stderr $(cat "$work/stats.err")"
+fi
+
 echo "$((cases - failures)) passed, $failures failed"
 [ $failures -eq 0 ]
