@@ -1,5 +1,7 @@
 // rasterpipe: the command-line tool. Dispatches to one function per subcommand and turns
 // the kinds of failure into the documented exit codes (exit_codes.hpp).
+#include <malloc.h>
+
 #include <exception>
 #include <iostream>
 #include <new>
@@ -43,10 +45,23 @@ exit codes: 0 success, 1 images differ (compare), 2 bad input or usage (or over 
 run 'rasterpipe COMMAND --help' for a command's options
 )";
 
+// glibc serves blocks of 128 KiB and more (up to 32 MiB, adaptively) with mmap and returns
+// them to the kernel when freed, so every frame's per-frame vectors (clip-space copies of a
+// mesh, screen triangles: megabytes) came back as fresh pages to fault in and clear: a fifth
+// of a 100 k-triangle frame in `bench` (perf: pvm_irq_enable, clear_page_erms). Keeping blocks
+// below 256 MiB on the heap, and the heap from shrinking below 512 MiB of free space, lets the
+// next frame reuse them. Peak memory is unchanged (the same blocks, reused); memory freed at
+// the end is not handed back before exit, which for a command-line tool costs nothing.
+void keepFreedMemoryForReuse() {
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     using namespace rasterpipe::cli;
+    keepFreedMemoryForReuse();
     if (argc < 2) {
         std::cerr << kUsage;
         return kExitBadInput;
