@@ -34,6 +34,16 @@ ClippedPolygon clipToFrustum(const ClipSpaceTriangle& triangle) {
         result.triviallyRejected = true;
         return result;
     }
+    if (allOr == 0) {  // every vertex inside every plane: the triangle as it is
+        for (int i = 0; i < 3; ++i) {
+            result.vertices[static_cast<std::size_t>(i)].vertex = triangle.vertices[i];
+            result.vertices[static_cast<std::size_t>(i)].weights =
+                Vec3d{i == 0 ? 1.0 : 0.0, i == 1 ? 1.0 : 0.0, i == 2 ? 1.0 : 0.0};
+        }
+        result.count = 3;
+        result.triviallyAccepted = true;
+        return result;  // the common case: no clipping buffers made
+    }
     std::array<ClippedVertex, kMaxClippedVertices> buffers[2];
     for (int i = 0; i < 3; ++i) {
         buffers[0][i].vertex = triangle.vertices[i];
@@ -41,9 +51,7 @@ ClippedPolygon clipToFrustum(const ClipSpaceTriangle& triangle) {
     }
     int count = 3;
     int current = 0;
-    if (allOr == 0) {
-        result.triviallyAccepted = true;
-    } else {
+    {
         for (int plane = 0; plane < kFrustumPlaneCount && count > 0; ++plane) {
             if (!(allOr & (1u << plane))) continue;  // no input vertex outside this plane
             const auto& in = buffers[current];

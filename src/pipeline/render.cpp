@@ -4,6 +4,7 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <rasterpipe/pipeline/back_face_cull.hpp>
@@ -39,9 +40,17 @@ ClipSpaceMesh vertexStages(const MeshInstance& instance, const Mat4d& worldToEye
 }
 
 // Stages 4–6 and culling for triangle i of a mesh: its screen pieces go to `out`.
+// The fan pieces of one triangle, kept from triangle to triangle by the loop that runs the
+// stages: 2 KB of screen vertices, which made and cleared per triangle cost more than the
+// stages' arithmetic. (The stages' own outputs stay return values, so that a breakpoint on a
+// stage and `finish` show what it produced: docs/debugging.md.)
+struct TriangleStagesScratch {
+    std::array<ScreenTriangle, kMaxPolygonTriangles> pieces;
+};
+
 void triangleStagesOf(std::size_t i, const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Viewport& viewport,
                       bool doubleSided, std::vector<ScreenTriangle>& out, PipelineCounts& counts,
-                      PipelineObserver* observer) {
+                      PipelineObserver* observer, TriangleStagesScratch& scratch) {
     ++counts.trianglesSubmitted;
     ClipSpaceTriangle triangle = assembleClipSpaceTriangle(clip, mesh.indices, i);
     if (!isFiniteVertex(triangle.vertices[0]) || !isFiniteVertex(triangle.vertices[1]) || !isFiniteVertex(triangle.vertices[2])) {
@@ -66,7 +75,7 @@ void triangleStagesOf(std::size_t i, const ObjectSpaceMesh& mesh, const ClipSpac
         }
     }
     if (observer) observer->onTriangleProjected(static_cast<std::uint32_t>(i), ndc, screen);
-    std::array<ScreenTriangle, kMaxPolygonTriangles> pieces;
+    std::array<ScreenTriangle, kMaxPolygonTriangles>& pieces = scratch.pieces;
     int n = triangulatePolygon(screen, pieces);
     counts.fanPieces += static_cast<std::uint64_t>(n);
     Vec3f faceNormal = eyeSpaceFaceNormal(triangle, clip.mirrored);
@@ -103,20 +112,22 @@ void triangleStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, cons
                     PipelineObserver* observer, std::vector<TriangleStagesPiece>& pieces) {
     const std::size_t triangleCount = mesh.indices.size() / 3;
     if (observer || triangleCount <= kTrianglesPerTask) {
+        auto scratch = std::make_unique<TriangleStagesScratch>();
         for (std::size_t i = 0; i < triangleCount; ++i)
-            triangleStagesOf(i, mesh, clip, viewport, doubleSided, out, counts, observer);
+            triangleStagesOf(i, mesh, clip, viewport, doubleSided, out, counts, observer, *scratch);
         return;
     }
     const std::size_t pieceCount = (triangleCount + kTrianglesPerTask - 1) / kTrianglesPerTask;
     if (pieces.size() < pieceCount) pieces.resize(pieceCount);
     parallelForRange(pieceCount, 1, [&](std::size_t begin, std::size_t end) {
+        auto scratch = std::make_unique<TriangleStagesScratch>();
         for (std::size_t p = begin; p < end; ++p) {
             TriangleStagesPiece& piece = pieces[p];
             piece.triangles.clear();
             piece.counts = {};
             const std::size_t last = std::min(triangleCount, (p + 1) * kTrianglesPerTask);
             for (std::size_t i = p * kTrianglesPerTask; i < last; ++i)
-                triangleStagesOf(i, mesh, clip, viewport, doubleSided, piece.triangles, piece.counts, nullptr);
+                triangleStagesOf(i, mesh, clip, viewport, doubleSided, piece.triangles, piece.counts, nullptr, *scratch);
         }
     });
     std::size_t total = out.size();
