@@ -63,8 +63,8 @@ target_compile_features(rasterpipe_math INTERFACE cxx_std_20)
 
 if(RASTERPIPE_BUILD_FUZZERS)
   # Instrument every library for coverage-guided fuzzing, not just the fuzz targets.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
 add_subdirectory(src)

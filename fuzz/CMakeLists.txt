@@ -1,20 +1,41 @@
-# Fuzz targets. The replay drivers are always built and run the committed corpus under
-# ctest (label "fuzz"); the libFuzzer binaries need clang:
-#   cmake -S . -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ -DRASTERPIPE_BUILD_FUZZERS=ON
-#   build/fuzz/fuzz/fuzz_json_scene fuzz/corpus/json_scene -max_total_time=60
-file(GLOB json_scene_corpus CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/json_scene/*)
-add_executable(replay_json_scene replay_main.cpp fuzz_json_scene.cpp)
-target_link_libraries(replay_json_scene PRIVATE rasterpipe_scene rasterpipe_pipeline rasterpipe_warnings)
-if(RASTERPIPE_BUILD_TESTS)
-  add_test(NAME fuzz.json_scene_corpus COMMAND replay_json_scene ${json_scene_corpus})
-  set_tests_properties(fuzz.json_scene_corpus PROPERTIES LABELS fuzz)
-endif()
-
-if(RASTERPIPE_BUILD_FUZZERS)
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "RASTERPIPE_BUILD_FUZZERS needs clang (libFuzzer)")
+# Fuzz targets (docs/reliability.md, "Fuzzing"). Each target is one LLVMFuzzerTestOneInput in
+# fuzz_<name>.cpp, built two ways:
+# - always, as replay_<name> (replay_main.cpp), which ctest runs (label "fuzz") over the seed
+#   corpus fuzz/corpus/<name>/ and the inputs that once crashed, fuzz/regressions/<name>/;
+# - with clang's libFuzzer when RASTERPIPE_BUILD_FUZZERS=ON, as fuzz_<name>:
+#     CC=clang CXX=clang++ cmake -S . -B build/fuzz -DRASTERPIPE_BUILD_FUZZERS=ON
+#     build/fuzz/fuzz/fuzz_gltf -max_total_time=60 NEW_DIR fuzz/corpus/gltf
+#   (tools/fuzz runs every target for a time from its seeds, as CI does).
+function(rasterpipe_add_fuzz_target name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  file(GLOB corpus CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}/*)
+  file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/*)
+  add_executable(replay_${name} replay_main.cpp fuzz_${name}.cpp ${ARG_SOURCES})
+  target_include_directories(replay_${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(replay_${name} PRIVATE ${ARG_LIBS} rasterpipe_warnings)
+  if(RASTERPIPE_BUILD_TESTS)
+    add_test(NAME fuzz.${name}_corpus COMMAND replay_${name} ${corpus})
+    set_tests_properties(fuzz.${name}_corpus PROPERTIES LABELS fuzz)
+    if(regressions)
+      add_test(NAME fuzz.${name}_regressions COMMAND replay_${name} ${regressions})
+      set_tests_properties(fuzz.${name}_regressions PROPERTIES LABELS fuzz)
+    endif()
   endif()
-  add_executable(fuzz_json_scene fuzz_json_scene.cpp)
-  target_link_options(fuzz_json_scene PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(fuzz_json_scene PRIVATE rasterpipe_scene rasterpipe_pipeline)
-endif()
+  if(RASTERPIPE_BUILD_FUZZERS)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      message(FATAL_ERROR "RASTERPIPE_BUILD_FUZZERS needs clang (libFuzzer)")
+    endif()
+    add_executable(fuzz_${name} fuzz_${name}.cpp ${ARG_SOURCES})
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(fuzz_${name} PRIVATE ${ARG_LIBS} rasterpipe_warnings)
+  endif()
+endfunction()
+
+rasterpipe_add_fuzz_target(json_scene LIBS rasterpipe_scene rasterpipe_pipeline)
+rasterpipe_add_fuzz_target(gltf LIBS rasterpipe_scene rasterpipe_gltf rasterpipe_pipeline rasterpipe_oiio_module_code)
+rasterpipe_add_fuzz_target(geometry LIBS rasterpipe_pipeline)
+rasterpipe_add_fuzz_target(orient_batch
+  SOURCES ${PROJECT_SOURCE_DIR}/src/cli/command_orient.cpp
+  LIBS rasterpipe_orientation rasterpipe_io nlohmann_json::nlohmann_json)
+rasterpipe_add_fuzz_target(compare LIBS rasterpipe_compare)

@@ -9,10 +9,12 @@
 #include <string>
 
 #include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/parallel/thread_limit.hpp>
 #include <rasterpipe/pipeline/render.hpp>
 #include <rasterpipe/scene/json_scene.hpp>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    static const rasterpipe::ThreadLimit oneThread(1);  // tiny frames: workers cost more than they do
     std::string text(reinterpret_cast<const char*>(data), size);
     try {
         rasterpipe::Scene scene = rasterpipe::parseJsonScene(text, "fuzz.json");

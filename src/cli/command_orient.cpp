@@ -24,6 +24,7 @@
 #include <rasterpipe/orientation/spec.hpp>
 
 #include "commands.hpp"
+#include "orient_batch.hpp"
 #include "exit_codes.hpp"
 
 namespace rasterpipe::cli {
@@ -209,6 +210,8 @@ Request batchRequest(const nlohmann::json& object) {
     return request;
 }
 
+}  // namespace
+
 std::string batchLine(std::string_view line) {
     std::size_t first = line.find_first_not_of(" \t");
     if (first == std::string_view::npos) return errorLine("empty line", nullptr);
@@ -232,6 +235,8 @@ std::string batchLine(std::string_view line) {
         return errorLine(std::string("internal error: ") + error.what(), id);
     }
 }
+
+namespace {
 
 int runBatch() {
     std::string line;

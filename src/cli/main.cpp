@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/io/interrupt.hpp>
 #include <rasterpipe/oiio/oiio_module.hpp>
 
 #include "commands.hpp"
@@ -62,6 +63,8 @@ void keepFreedMemoryForReuse() {
 int main(int argc, char** argv) {
     using namespace rasterpipe::cli;
     keepFreedMemoryForReuse();
+    // SIGINT and SIGTERM remove the output file in flight and exit 130 / 143 (interrupt.hpp).
+    rasterpipe::installInterruptHandlers();
     if (argc < 2) {
         std::cerr << kUsage;
         return kExitBadInput;

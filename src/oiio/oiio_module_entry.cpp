@@ -3,6 +3,7 @@
 // `rasterpipe` executable loads, and into programs that link OpenImageIO anyway (tests,
 // benchmarks), where oiio_module_loader.cpp finds the function without dlopen.
 #include <rasterpipe/compare/compare_request.hpp>
+#include <rasterpipe/io/interrupt.hpp>
 #include <rasterpipe/oiio/oiio_image_decoder.hpp>
 #include <rasterpipe/oiio/oiio_image_writer.hpp>
 #include <rasterpipe/oiio/oiio_module.hpp>
@@ -40,5 +41,9 @@ public:
 // Its name is kOiioModuleEntryPoint; oiio_module.map exports it and nothing else.
 extern "C" [[gnu::visibility("default")]] const rasterpipe::OiioModule* rasterpipe_oiio_module_v2() {
     static const rasterpipe::OiioModuleImplementation module;
+    // The module writes its outputs (compare's pictures, non-PNG images) with its own copy of
+    // writeFileAtomically and its registry of temporary files: chain its interrupt handler
+    // in front of the executable's, so that an interrupt removes those files too.
+    rasterpipe::joinInstalledInterruptHandlers();
     return &module;
 }

@@ -1,6 +1,7 @@
 #include <rasterpipe/pipeline/clip_to_frustum.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace rasterpipe {
 
@@ -22,8 +23,20 @@ ClippedVertex intersect(const ClippedVertex& inside, const ClippedVertex& outsid
 
 }  // namespace
 
+bool isRepresentableClipPosition(const Vec4d& p) {
+    for (int i = 0; i < 4; ++i)
+        if (!(std::abs(p[i]) <= kMaxClipCoordinate)) return false;  // NaN fails too
+    return true;
+}
+
 ClippedPolygon clipToFrustum(const ClipSpaceTriangle& triangle) {
     ClippedPolygon result;
+    for (const ClipSpaceVertex& v : triangle.vertices) {
+        if (!isRepresentableClipPosition(v.position)) {
+            result.unrepresentable = true;
+            return result;
+        }
+    }
     std::uint8_t allOr = 0, allAnd = 0xff;
     for (int i = 0; i < 3; ++i) {
         result.outcodes[i] = computeOutcode(triangle.vertices[i].position);
@@ -75,6 +88,12 @@ ClippedPolygon clipToFrustum(const ClipSpaceTriangle& triangle) {
         }
     }
     if (count < 3) count = 0;  // a sliver touching a plane in a point or an edge is invisible
+    for (int i = 0; i < count; ++i) {
+        if (buffers[current][i].vertex.position.w < kMinVisibleClipW) {  // 1/w would overflow
+            result.unrepresentable = true;
+            count = 0;
+        }
+    }
     std::copy(buffers[current].begin(), buffers[current].begin() + count, result.vertices.begin());
     result.count = count;
     return result;
@@ -84,6 +103,7 @@ ClippedLine clipLineToFrustum(const ClipSpaceLine& line) {
     ClippedLine result;
     const Vec4d& a = line.vertices[0].position;
     const Vec4d& b = line.vertices[1].position;
+    if (!isRepresentableClipPosition(a) || !isRepresentableClipPosition(b)) return result;
     double t0 = 0, t1 = 1;
     for (int plane = 0; plane < kFrustumPlaneCount; ++plane) {
         double da = planeDistance(a, plane), db = planeDistance(b, plane);
@@ -92,14 +112,15 @@ ClippedLine clipLineToFrustum(const ClipSpaceLine& line) {
         if (db < 0) t1 = std::min(t1, da / (da - db));
     }
     if (t0 > t1) return result;
-    result.t0 = t0;
-    result.t1 = t1;
-    result.visible = true;
     for (int i = 0; i < 2; ++i) {
         double t = i == 0 ? t0 : t1;
         result.vertices[i].position = lerp(a, b, t);
         result.vertices[i].varyings = lerpVaryings(line.vertices[0].varyings, line.vertices[1].varyings, t);
+        if (result.vertices[i].position.w < kMinVisibleClipW) return result;  // 1/w would overflow
     }
+    result.t0 = t0;
+    result.t1 = t1;
+    result.visible = true;
     return result;
 }
 

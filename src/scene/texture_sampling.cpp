@@ -25,6 +25,21 @@ int wrapTexel(int i, int size, TextureWrap wrap) {
     }
 }
 
+// ⌊c⌋ as an int for any double c. Texel coordinates beyond ±2^30 (no texture is that large,
+// and Repeat has lost every bit of the fraction long before) are clamped there, and NaN (an
+// interpolated coordinate that overflowed) reads as 0: converting a double outside int's
+// range is undefined behaviour (C++20 [conv.fpint]), and OpenGL leaves the texel undefined.
+constexpr double kMaxTexelIndex = 1 << 30;
+int floorToTexelIndex(double c) {
+    if (std::isnan(c)) return 0;
+    return static_cast<int>(std::floor(std::clamp(c, -kMaxTexelIndex, kMaxTexelIndex)));
+}
+
+// The bilinear weight uc − ⌊uc⌋: in [0, 1) already, unless floorToTexelIndex clamped or
+// zeroed the index; then it is kept in [0, 1] (0 for NaN) so that the sample stays a mix of
+// texels. fmax and fmin return the number when the other argument is NaN.
+float filterWeight(double fraction) { return std::fmin(std::fmax(static_cast<float>(fraction), 0.0f), 1.0f); }
+
 const Vec4f& texel(const TextureLevel& level, int i, int j, const TextureSampler& sampler) {
     int x = wrapTexel(i, level.width, sampler.wrapS);
     int y = wrapTexel(j, level.height, sampler.wrapT);
@@ -36,11 +51,11 @@ Vec4f sampleLevel(const TextureLevel& level, Vec2f uv, bool linear, const Textur
     double u = static_cast<double>(uv.x) * level.width;
     double v = static_cast<double>(uv.y) * level.height;
     if (!linear) {
-        return texel(level, static_cast<int>(std::floor(u)), static_cast<int>(std::floor(v)), sampler);
+        return texel(level, floorToTexelIndex(u), floorToTexelIndex(v), sampler);
     }
     double uc = u - 0.5, vc = v - 0.5;
-    int i0 = static_cast<int>(std::floor(uc)), j0 = static_cast<int>(std::floor(vc));
-    float a = static_cast<float>(uc - i0), b = static_cast<float>(vc - j0);
+    int i0 = floorToTexelIndex(uc), j0 = floorToTexelIndex(vc);
+    float a = filterWeight(uc - i0), b = filterWeight(vc - j0);
     Vec4f t00 = texel(level, i0, j0, sampler), t10 = texel(level, i0 + 1, j0, sampler);
     Vec4f t01 = texel(level, i0, j0 + 1, sampler), t11 = texel(level, i0 + 1, j0 + 1, sampler);
     return (t00 * (1 - a) + t10 * a) * (1 - b) + (t01 * (1 - a) + t11 * a) * b;
@@ -107,6 +122,9 @@ Vec4f sampleTexture(const TextureBinding& binding, Vec2f uv, Vec2f duvdx, Vec2f 
     bool linearWithin = f == TextureFilter::Linear || f == TextureFilter::LinearMipmapNearest ||
                         f == TextureFilter::LinearMipmapLinear;
     int maxLevel = static_cast<int>(texture.levels.size()) - 1;
+    // Beyond the last level every rule picks the last level; clamping here keeps an infinite
+    // λ (an overflowed footprint) out of the integer conversions below.
+    lambda = std::min(lambda, static_cast<double>(maxLevel) + 1);
     switch (f) {
         case TextureFilter::Nearest:
         case TextureFilter::Linear: return sampleLevel(base, uv, linearWithin, sampler);

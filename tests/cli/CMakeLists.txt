@@ -23,3 +23,11 @@ set_tests_properties(cli.hostile_input PROPERTIES LABELS cli)
 add_test(NAME cli.hidden_surface_option
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hidden_surface_option.sh $<TARGET_FILE:rasterpipe>)
 set_tests_properties(cli.hidden_surface_option PROPERTIES LABELS cli)
+
+# Nothing lost and determinism (docs/reliability.md): a write that fails (a file-size limit for
+# a full disk), SIGINT and SIGTERM sent to a running process, and byte-identical outputs for
+# --threads 1, 2, 3, 7 and run to run on every command that writes images.
+foreach(script output_write_failures output_interrupted determinism)
+  add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:rasterpipe> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${script} PROPERTIES LABELS cli)
+endforeach()

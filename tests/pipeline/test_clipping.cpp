@@ -1,4 +1,6 @@
 // Frustum clipping in homogeneous clip space (stage 4): every plane, w < 0, several planes.
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include <rasterpipe/math/transforms.hpp>
@@ -203,4 +205,45 @@ TEST(Clipping, OutcodesNameThePlanes) {
     EXPECT_EQ(computeOutcode({0, -2, 2, 1}), (1u << kPlaneBottom) | (1u << kPlaneFar));
     EXPECT_EQ(computeOutcode({0, 0, -2, 1}), 1u << kPlaneNear);
     EXPECT_STREQ(frustumPlaneName(kPlaneNear), "near");
+}
+
+// Found by fuzz/fuzz_geometry: a NaN coordinate compares as inside every plane, and huge ones
+// overflow the crossings to NaN; either reached the rasterizer's fixed-point snap (undefined
+// behaviour, a bounding box of 2^63 pixels). Such a triangle is dropped whole.
+TEST(Clipping, NonFiniteOrHugeCoordinatesAreDroppedWhole) {
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    const ClipSpaceVertex good = clipVertex(0, 0, 0, 1), right = clipVertex(0.5, 0, 0, 1), up = clipVertex(0, 0.5, 0, 1);
+    for (ClipSpaceVertex bad : {clipVertex(nan, 0, 0, 1), clipVertex(0, 0, 0, nan), clipVertex(inf, 0, 0, inf),
+                                clipVertex(0, -inf, 0, 1), clipVertex(1e300, 1e300, 0, 1e300),
+                                clipVertex(0, 0, 0, 2 * kMaxClipCoordinate)}) {
+        ClippedPolygon p = clipToFrustum(triangle(good, bad, up));
+        EXPECT_TRUE(p.unrepresentable) << bad.position.x << " " << bad.position.w;
+        EXPECT_EQ(p.count, 0);
+        EXPECT_FALSE(clipLineToFrustum({{good, bad}}).visible);
+        EXPECT_FALSE(isPointInsideFrustum(bad));
+    }
+    // The bound itself is kept, and so is everything of an ordinary size.
+    ClippedPolygon atBound = clipToFrustum(triangle(clipVertex(0, 0, 0, kMaxClipCoordinate),
+                                                    clipVertex(kMaxClipCoordinate, 0, 0, kMaxClipCoordinate), up));
+    EXPECT_FALSE(atBound.unrepresentable);
+    EXPECT_GE(atBound.count, 3);
+    EXPECT_FALSE(clipToFrustum(triangle(good, right, up)).unrepresentable);
+}
+
+// A kept vertex with w below kMinVisibleClipW (0 < w < 1e-100, or the point (0, 0, 0, 0),
+// which is inside every plane) would make 1/w overflow in the divide: dropped too.
+TEST(Clipping, KeptVerticesWithWTooCloseToZeroAreDropped) {
+    const ClipSpaceVertex right = clipVertex(1e-101, 0, 0, 1e-100), up = clipVertex(0, 0.5, 0, 1);
+    for (double w : {0.0, std::numeric_limits<double>::denorm_min(), 1e-200}) {
+        ClippedPolygon p = clipToFrustum(triangle(clipVertex(0, 0, 0, w), clipVertex(0.5, 0, 0, 1), up));
+        EXPECT_TRUE(p.unrepresentable) << w;
+        EXPECT_EQ(p.count, 0) << w;
+        EXPECT_FALSE(clipLineToFrustum({{clipVertex(0, 0, 0, w), up}}).visible) << w;
+        EXPECT_FALSE(isPointInsideFrustum(clipVertex(0, 0, 0, w))) << w;
+    }
+    // An outside vertex with a tiny w is clipped like any other: its crossings have a sane w.
+    ClippedPolygon clipped = clipToFrustum(triangle(clipVertex(5, 0, 0, 1e-300), clipVertex(0, -0.5, 0, 1), up));
+    EXPECT_FALSE(clipped.unrepresentable);
+    EXPECT_GE(clipped.count, 3);
+    EXPECT_FALSE(clipToFrustum(triangle(clipVertex(0, 0, 0, 1e-100), right, up)).unrepresentable);
 }

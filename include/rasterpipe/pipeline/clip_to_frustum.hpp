@@ -21,6 +21,19 @@
 
 namespace rasterpipe {
 
+// The clip-space coordinates the clipper and the divide compute with safely. Beyond them a
+// plane distance, a crossing or 1/w overflows to infinity or NaN, which the rasterizer
+// cannot snap to its fixed-point grid (fixed_point.hpp). A primitive with a coordinate that
+// is NaN, infinite or larger than kMaxClipCoordinate, or whose kept part has a vertex with
+// w < kMinVisibleClipW, is dropped whole (ClippedPolygon::unrepresentable). No projection of
+// a real scene comes near either bound: clip coordinates are eye-space distances, and the
+// w of a visible point is at least the near distance (eye_to_clip.hpp).
+inline constexpr double kMaxClipCoordinate = 1e100;
+inline constexpr double kMinVisibleClipW = 1e-100;
+
+// True when every coordinate of `p` is finite and within ±kMaxClipCoordinate.
+bool isRepresentableClipPosition(const Vec4d& p);
+
 // A triangle gains at most one vertex per clip plane.
 inline constexpr int kMaxClippedVertices = 3 + kFrustumPlaneCount;
 
@@ -41,6 +54,7 @@ struct ClippedPolygon {
     std::uint8_t outcodes[3] = {};  // of the input vertices
     bool triviallyAccepted = false;
     bool triviallyRejected = false;
+    bool unrepresentable = false;  // dropped whole: see kMaxClipCoordinate (count is 0)
 };
 
 ClippedPolygon clipToFrustum(const ClipSpaceTriangle& triangle);
@@ -57,7 +71,10 @@ struct ClippedLine {
 
 ClippedLine clipLineToFrustum(const ClipSpaceLine& line);
 
-// A point survives when it is inside all six planes.
-inline bool isPointInsideFrustum(const ClipSpaceVertex& point) { return computeOutcode(point.position) == 0; }
+// A point survives when it is inside all six planes and representable (kMaxClipCoordinate).
+inline bool isPointInsideFrustum(const ClipSpaceVertex& point) {
+    return isRepresentableClipPosition(point.position) && computeOutcode(point.position) == 0 &&
+           point.position.w >= kMinVisibleClipW;
+}
 
 }  // namespace rasterpipe
