@@ -13,11 +13,16 @@
 namespace rasterpipe::compare {
 
 void writePngAtomically(const std::filesystem::path& path, const OIIO::ImageBuf& image) {
+    // Encoded in memory and written by writeBytesToFile: OpenImageIO's PNG writer ignores a
+    // failed write (a full disk gave a truncated file it reported as written).
     writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
-        // The temporary keeps the destination's extension; say PNG explicitly all the same.
-        if (!image.write(temporary.string(), OIIO::TypeDesc::UINT8, "png")) {
-            throw InputError(path.string(), "", "cannot write the image: " + image.geterror());
+        std::string bytes;
+        try {
+            bytes = encodePng(image);
+        } catch (const std::runtime_error& error) {
+            throw InputError(path.string(), "", std::string("cannot write the image: ") + error.what());
         }
+        writeBytesToFile(temporary, bytes, path);
     });
 }
 

@@ -87,10 +87,18 @@ void writeSrgb8Png(const std::filesystem::path& path, const Srgb8Image& image) {
         std::FILE* file = std::fopen(temporary.c_str(), "wb");
         if (!file) throw InputError(path.string(), "", std::string("cannot write the image: ") + std::strerror(errno));
         PngFailure failure;
+        errno = 0;
         bool encoded = encodePng(file, image, rows.data(), &failure);
-        // A full disk shows up at the flush in fclose, not in libpng's fwrite calls.
+        // libpng's own fwrite reports only "Write Error"; errno, set by the failed write just
+        // before libpng's error handler jumped back here, says why (a full disk, a size limit).
+        int writeError = errno;
+        // A full disk may also show up only at the flush in fclose.
         bool closed = std::fclose(file) == 0;
-        if (!encoded) throw InputError(path.string(), "", std::string("cannot write the image: ") + failure.message);
+        if (!encoded) {
+            std::string why = failure.message;
+            if (writeError != 0) why += std::string(": ") + std::strerror(writeError);
+            throw InputError(path.string(), "", "cannot write the image: " + why);
+        }
         if (!closed) throw InputError(path.string(), "", std::string("cannot write the image: ") + std::strerror(errno));
     });
 }

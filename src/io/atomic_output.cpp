@@ -92,17 +92,20 @@ void writeFileAtomically(const std::filesystem::path& destination,
     }
 }
 
+void writeBytesToFile(const std::filesystem::path& file, std::string_view bytes, const std::filesystem::path& destination) {
+    std::FILE* out = std::fopen(file.c_str(), "wb");
+    if (!out) cannotWrite(destination, std::strerror(errno));
+    bool written = bytes.empty() || std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size();
+    int writeError = errno;
+    // A full disk may show up only at the flush in fclose.
+    bool closed = std::fclose(out) == 0;
+    if (!written) cannotWrite(destination, std::strerror(writeError));
+    if (!closed) cannotWrite(destination, std::strerror(errno));
+}
+
 void writeTextFileAtomically(const std::filesystem::path& destination, const std::string& content) {
-    writeFileAtomically(destination, [&](const std::filesystem::path& temporary) {
-        std::FILE* file = std::fopen(temporary.c_str(), "wb");
-        if (!file) cannotWrite(destination, std::strerror(errno));
-        bool written = content.empty() || std::fwrite(content.data(), 1, content.size(), file) == content.size();
-        int writeError = errno;
-        // A full disk may show up only at the flush in fclose.
-        bool closed = std::fclose(file) == 0;
-        if (!written) cannotWrite(destination, std::strerror(writeError));
-        if (!closed) cannotWrite(destination, std::strerror(errno));
-    });
+    writeFileAtomically(destination,
+                        [&](const std::filesystem::path& temporary) { writeBytesToFile(temporary, content, destination); });
 }
 
 }  // namespace rasterpipe

@@ -1,5 +1,9 @@
 #include <rasterpipe/oiio/oiio_image_writer.hpp>
 
+#include <string_view>
+#include <vector>
+
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <rasterpipe/io/atomic_output.hpp>
@@ -7,19 +11,50 @@
 
 namespace rasterpipe {
 
+namespace {
+
+OIIO::ImageSpec specFor(const Srgb8Image& image) {
+    OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    // Our pixels have straight alpha, which is what PNG stores. Without this OpenImageIO
+    // takes them for premultiplied and divides colour by alpha on the way out.
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+    spec.attribute("Software", "rasterpipe");
+    return spec;
+}
+
+}  // namespace
+
 void writeSrgb8ImageWithOiio(const std::filesystem::path& path, const Srgb8Image& image) {
     writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
         auto out = OIIO::ImageOutput::create(temporary.string());
         if (!out) throw InputError(path.string(), "", "cannot write this image format: " + OIIO::geterror());
-        OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8);
-        spec.attribute("oiio:ColorSpace", "sRGB");
-        // Our pixels have straight alpha, which is what PNG stores. Without this OpenImageIO
-        // takes them for premultiplied and divides colour by alpha on the way out.
-        spec.attribute("oiio:UnassociatedAlpha", 1);
-        spec.attribute("Software", "rasterpipe");
+        const OIIO::ImageSpec spec = specFor(image);
+        // OpenImageIO's writers do not report a failed write to their file (a full disk gives
+        // a truncated file and success), so a format that can write to memory does, and
+        // writeBytesToFile writes the bytes, checking every write.
+        if (out->supports("ioproxy")) {
+            std::vector<unsigned char> bytes;
+            OIIO::Filesystem::IOVecOutput memory(bytes);
+            out->set_ioproxy(&memory);
+            if (!out->open(temporary.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, image.bytes.data()) ||
+                !out->close()) {
+                throw InputError(path.string(), "", "cannot write the image: " + out->geterror());
+            }
+            writeBytesToFile(temporary, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path);
+            return;
+        }
+        // The others write the file themselves; it is read back whole, so that a truncated
+        // file is an error rather than renamed into place.
         if (!out->open(temporary.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, image.bytes.data()) ||
             !out->close()) {
             throw InputError(path.string(), "", "cannot write the image: " + out->geterror());
+        }
+        auto in = OIIO::ImageInput::open(temporary.string());
+        std::vector<unsigned char> check(image.bytes.size());
+        if (!in || !in->read_image(0, 0, 0, image.channels, OIIO::TypeDesc::UINT8, check.data())) {
+            throw InputError(path.string(), "", "cannot write the image: the file written does not read back whole (" +
+                                                    (in ? in->geterror() : OIIO::geterror()) + ")");
         }
     });
 }

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Determinism (docs/reliability.md): the same input gives byte-identical output files for
-# --threads 1, 2, 3 and 7, and run to run, on every command that writes images: render (PNG
-# through libpng, TIFF through the OpenImageIO module), stages (every picture and
-# stages.json), trace -o, and compare's --diff and --side-by-side pictures (OpenImageIO's
-# own thread count varied through OPENIMAGEIO_OPTIONS, as compare has no --threads).
+# --threads 1, 2, 3 and 7, and run to run, on every command that writes files: render (PNG),
+# stages (every picture and stages.json), trace -o, and compare's --diff and --side-by-side
+# pictures (written by the OpenImageIO module; OpenImageIO's own thread count varied through
+# OPENIMAGEIO_OPTIONS, as compare has no --threads).
 # The scene, scenes/tests/translucent-overlap-msaa.json, has 22 overlapping translucent
 # objects, lit and unlit, blended over opaque ones at 4 samples per pixel, under both
 # back ends.
@@ -20,8 +20,10 @@ checks=0
 run() {  # run OUTPUT_NAME COMMAND...: the command must succeed
   local name=$1
   shift
-  if ! "$@" > "$work/$name.stdout" 2> "$work/$name.stderr"; then
-    echo "FAIL $name: '$*' exited $?: $(cat "$work/$name.stderr")"
+  "$@" > "$work/$name.stdout" 2> "$work/$name.stderr"
+  local rc=$?
+  if [ $rc -ne 0 ]; then
+    echo "FAIL $name: '$*' exited $rc: $(cat "$work/$name.stderr")"
     failures=$((failures + 1))
   fi
 }
@@ -40,8 +42,7 @@ for backend in tiled reference; do
     threads=${run_name%-again}
     tag=$backend-$run_name
     run "render-$tag" "$rasterpipe" render "$scene" -o "$work/render-$tag.png" --threads "$threads" --backend "$backend"
-    run "render-tif-$tag" "$rasterpipe" render "$scene" -o "$work/render-$tag.tif" --width 160 --height 120 \
-      --threads "$threads" --backend "$backend"
+    mkdir -p "$work/stages-$tag"
     run "stages-$tag" "$rasterpipe" stages "$scene" -o "$work/stages-$tag" --width 160 --height 120 -q \
       --threads "$threads" --backend "$backend"
     run "trace-$tag" "$rasterpipe" trace "$scene" --pixel 160,120 --json -o "$work/trace-$tag.json" \
@@ -50,7 +51,6 @@ for backend in tiled reference; do
   for run_name in 2 3 7 7-again; do
     tag=$backend-$run_name
     same "render --threads ${run_name%-again} --backend $backend" "$work/render-$backend-1.png" "$work/render-$tag.png"
-    same "render to TIFF --threads ${run_name%-again} --backend $backend" "$work/render-$backend-1.tif" "$work/render-$tag.tif"
     same "stages --threads ${run_name%-again} --backend $backend" "$work/stages-$backend-1" "$work/stages-$tag"
     same "trace --threads ${run_name%-again} --backend $backend" "$work/trace-$backend-1.json" "$work/trace-$tag.json"
   done

@@ -17,7 +17,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
 cases=0
-big=(--width 3000 --height 3000 --samples 1)  # seconds to encode, so the signal finds the write
+big=(--width 2000 --height 2000 --samples 1)  # long enough to encode, so the signal finds the write
 
 temporaries() { find "$1" -name '.*.tmp*'; }
 
@@ -45,7 +45,7 @@ interrupt_in_flight() {
   problems=""
   [ -n "$seen" ] || problems+=" never saw a temporary file $pattern (the command ended first, exit $rc);"
   [ $rc -eq "$expected" ] || problems+=" exit code $rc (expected $expected);"
-  grep -q "interrupted by $signal" "$stderr_file" || problems+=" no message naming $signal;"
+  grep -q "interrupted by SIG$signal" "$stderr_file" || problems+=" no message naming $signal;"
   if temporaries "$dir" | grep -q .; then problems+=" left $(temporaries "$dir" | tr '\n' ' ');"; fi
 }
 
@@ -73,12 +73,15 @@ interrupt_in_flight png-sigterm TERM 143 "$work/png" '.big.tmp*.png' \
 [ "$(cat "$work/png/big.png")" = "precious" ] || problems+=" the existing big.png was changed;"
 report "render over an existing PNG, SIGTERM while writing"
 
-# OpenEXR through the OpenImageIO module, SIGINT while it is written.
-mkdir -p "$work/exr"
-interrupt_in_flight exr-sigint INT 130 "$work/exr" '.big.tmp*.exr' \
-  "$rasterpipe" render "$scene" -o "$work/exr/big.exr" "${big[@]}"
-[ ! -e "$work/exr/big.exr" ] || problems+=" a partial big.exr was left;"
-report "render to OpenEXR (OpenImageIO module), SIGINT while writing"
+# compare --diff: the difference picture is encoded and written by the OpenImageIO module,
+# whose handler removes its own temporary file before the executable's handler exits.
+mkdir -p "$work/compare"
+"$rasterpipe" render "$scene" -o "$work/compare/a.png" "${big[@]}" > /dev/null 2>&1
+"$rasterpipe" render "$scene" -o "$work/compare/b.png" "${big[@]}" --background '#ffffff' > /dev/null 2>&1
+interrupt_in_flight compare-sigint INT 130 "$work/compare" '.diff.tmp*.png' \
+  "$rasterpipe" compare "$work/compare/a.png" "$work/compare/b.png" --diff "$work/compare/diff.png"
+[ ! -e "$work/compare/diff.png" ] || problems+=" a partial diff.png was left;"
+report "compare --diff (OpenImageIO module), SIGINT while writing"
 
 # During the render itself, before any file: SIGTERM as soon as the process runs.
 cases=$((cases + 1))
@@ -97,8 +100,8 @@ report "render, SIGTERM before any output"
 
 # stages: SIGINT while its third file or later is written. The files finished before the signal
 # are complete: byte for byte those of an uninterrupted run (rendering is deterministic).
+mkdir -p "$work/stages-whole" "$work/stages"
 "$rasterpipe" stages "$scene" -o "$work/stages-whole" "${big[@]}" -q > /dev/null 2>&1
-mkdir -p "$work/stages"
 interrupt_in_flight stages-sigint INT 130 "$work/stages" '.[34]-*.tmp*' \
   "$rasterpipe" stages "$scene" -o "$work/stages" "${big[@]}" -q
 finished=0

@@ -3,8 +3,9 @@
 # simulated by a file-size limit (prlimit --fsize, RLIMIT_FSIZE: a write beyond it fails with
 # EFBIG, as one fails with ENOSPC on a full disk) — leaves no partial file and no temporary
 # file, leaves an existing output untouched, and exits 2 naming the file. Every writer:
-# render to PNG (libpng) and to TIFF, OpenEXR, JPEG and BMP (the OpenImageIO module), trace
-# -o, stages -o, compare --diff and --side-by-side, compare --dir --report.
+# render (PNG through libpng), trace -o, stages -o, compare --diff and --side-by-side and
+# compare --dir --report (through the OpenImageIO module). The module's writer of other
+# formats, which no command reaches yet, is tested in tests/image/test_image_write_failures.cpp.
 # rasterpipe ignores SIGXFSZ itself (io/interrupt.hpp), so the limit is an error it reports,
 # not a signal that kills it mid-write: the test leaves SIGXFSZ at its default to prove it.
 # usage: output_write_failures.sh RASTERPIPE SOURCE_DIR
@@ -69,10 +70,7 @@ expect_write_failure() {
   fi
 }
 
-expect_write_failure render-png out.png "$rasterpipe" render "$scene" -o OUT --width 160 --height 120
-for format in tif exr jpg bmp; do
-  expect_write_failure "render-$format" "out.$format" "$rasterpipe" render "$scene" -o OUT --width 160 --height 120
-done
+expect_write_failure render out.png "$rasterpipe" render "$scene" -o OUT --width 160 --height 120
 expect_write_failure trace trace.txt "$rasterpipe" trace "$scene" --pixel 320,240 -o OUT
 
 # compare: two renders that differ, so that there is a difference to picture.
@@ -88,8 +86,8 @@ expect_write_failure compare-report report.html "$rasterpipe" compare --dir "$wo
 # stages writes several files: the ones under the limit may be written, each complete (the same
 # bytes as the unlimited run's); the first over it fails the command; nothing partial remains.
 cases=$((cases + 1))
+mkdir -p "$work/stages-free" "$work/stages-limited"
 "$rasterpipe" stages "$scene" -o "$work/stages-free" --width 160 --height 120 -q > /dev/null 2>&1
-mkdir -p "$work/stages-limited"
 prlimit --fsize=$limit "$rasterpipe" stages "$scene" -o "$work/stages-limited" --width 160 --height 120 -q \
   > /dev/null 2> "$work/stages.stderr"
 rc=$?

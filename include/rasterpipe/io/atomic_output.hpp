@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
 
 namespace rasterpipe {
 
@@ -27,5 +28,11 @@ void writeFileAtomically(const std::filesystem::path& destination,
 
 // Convenience for text and byte content.
 void writeTextFileAtomically(const std::filesystem::path& destination, const std::string& content);
+
+// Writes `bytes` to `file` (a temporary file a writeTo function was given), checking every
+// write and the close; errors throw InputError naming `destination`. For writers that encode
+// into memory first, because the library they encode with does not report a failed write
+// (OpenImageIO's writers do not: src/oiio/oiio_image_writer.cpp).
+void writeBytesToFile(const std::filesystem::path& file, std::string_view bytes, const std::filesystem::path& destination);
 
 }  // namespace rasterpipe

@@ -13,7 +13,9 @@
 namespace rasterpipe {
 
 // Tags the image sRGB and "Software: rasterpipe". Throws InputError naming the file when
-// OpenImageIO does not know the format or cannot write it.
+// OpenImageIO does not know the format or cannot write it, or the write fails (a full disk):
+// formats OpenImageIO can encode into memory are, and the bytes written with checked writes;
+// the others are read back after writing.
 void writeSrgb8ImageWithOiio(const std::filesystem::path& path, const Srgb8Image& image);
 
 }  // namespace rasterpipe
