@@ -16,7 +16,6 @@ function(rasterpipe_add_unit_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endfunction()
 
-add_subdirectory(io)
 add_subdirectory(math)
 add_subdirectory(image)
 add_subdirectory(io)

@@ -48,6 +48,20 @@ TEST(Slerp, HandCasesAndShortestArc) {
     EXPECT_LT(angleBetween(slerp(identity, -z90, 0.5), half), 1e-15);
 }
 
+// Found by fuzz/fuzz_orient_batch ({"op": "slerp", "a": "quat:1,0,0,0", "b": "quat:-1,0,0,0",
+// "t": 1e300}): between a rotation and itself (also as −q), extrapolating by any finite t stays
+// at it; a·(1 − t) + b·t cancelled to the zero quaternion, and orient printed NaN.
+TEST(Slerp, BetweenARotationAndItselfAnyFiniteTStaysThere) {
+    Quaterniond q = quaternionFromAxisAngle(Vec3d{1, 2, 3} / std::sqrt(14.0), 0.7);
+    for (const Quaterniond& other : {q, -q}) {
+        for (double t : {1e300, -1e300, 1.7e308, 1e16, -3.5, 0.25}) {
+            Quaterniond r = slerp(q, other, t);
+            EXPECT_TRUE(std::isfinite(r.s) && std::isfinite(r.v.x) && std::isfinite(r.v.y) && std::isfinite(r.v.z)) << t;
+            EXPECT_LT(angleBetween(r, q), 1e-15) << t;
+        }
+    }
+}
+
 TEST(Slerp, ConstantAngularSpeedAlongOneAxis) {
     RandomRotations random;
     for (int i = 0; i < 300; ++i) {

@@ -36,7 +36,9 @@ Quaternion<T> slerp(const Quaternion<T>& from, const Quaternion<T>& to, T t, boo
     Quaternion<T> a = unit(from), b = unit(to);
     if (shortestArc && dot(a, b) < T(0)) b = -b;
     T arc = T(2) * std::atan2(length(b - a), length(b + a));  // angle between a and b in 4D
-    if (arc < T(kSlerpLinearAngle)) return unit(a * (T(1) - t) + b * t);
+    // a + (b − a)·t rather than a·(1 − t) + b·t: for a = b it is a for every finite t, where
+    // the other form cancels to 0 once 1 − t rounds to −t (t = 1e300: a NaN quaternion).
+    if (arc < T(kSlerpLinearAngle)) return unit(a + (b - a) * t);
     T sinArc = std::sin(arc);
     return unit(a * (std::sin((T(1) - t) * arc) / sinArc) + b * (std::sin(t * arc) / sinArc));
 }
