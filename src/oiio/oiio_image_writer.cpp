@@ -1,5 +1,6 @@
 #include <rasterpipe/oiio/oiio_image_writer.hpp>
 
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -31,9 +32,12 @@ void writeSrgb8ImageWithOiio(const std::filesystem::path& path, const Srgb8Image
         if (!out) throw InputError(path.string(), "", "cannot write this image format: " + OIIO::geterror());
         const OIIO::ImageSpec spec = specFor(image);
         // OpenImageIO's writers do not report a failed write to their file (a full disk gives
-        // a truncated file and success), so a format that can write to memory does, and
-        // writeBytesToFile writes the bytes, checking every write.
-        if (out->supports("ioproxy")) {
+        // a truncated file and success). PNG and JPEG are encoded into memory and written by
+        // writeBytesToFile, which checks every write. Not every writer that claims "ioproxy"
+        // can use one (the TIFF writer produced a file without its ImageLength field), so the
+        // others write their file and it is read back whole.
+        const std::string format = out->format_name();
+        if ((format == "png" || format == "jpeg") && out->supports("ioproxy")) {
             std::vector<unsigned char> bytes;
             OIIO::Filesystem::IOVecOutput memory(bytes);
             out->set_ioproxy(&memory);

@@ -2,7 +2,7 @@
 // writer — libpng's PNG writer and OpenImageIO's for every other format — must report the
 // failed write (InputError naming the file) and leave no partial file, never a truncated file
 // renamed into place. A full disk is simulated by a file-size limit (RLIMIT_FSIZE: writes
-// beyond it fail with EFBIG), in a child process, with SIGXFSZ ignored as the CLI ignores it.
+// beyond it fail with EFBIG), with SIGXFSZ ignored as the CLI ignores it.
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -10,7 +10,6 @@
 #include <string>
 
 #include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <rasterpipe/image/png_writer.hpp>
@@ -37,26 +36,27 @@ Srgb8Image noise() {
 
 constexpr rlim_t kLimit = 2000;  // bytes; each format's file of noise() is larger (checked below)
 
-// In a child: writes `path` under the limit; exit 2 for an InputError naming it, 1 for none.
+// Writes `path` with the soft file-size limit lowered to kLimit (and SIGXFSZ ignored, as the
+// CLI ignores it), then restores both. In this process, not a forked child: OpenImageIO's
+// thread pool makes fork unsafe (a child can deadlock on a lock a pool thread held).
+// Returns 2 for an InputError naming the file, 1 for no error, 3 for another message.
 int writeUnderTheLimit(const fs::path& path, bool withOiio) {
-    pid_t pid = fork();
-    if (pid == 0) {
-        std::signal(SIGXFSZ, SIG_IGN);
-        rlimit limit{kLimit, kLimit};
-        setrlimit(RLIMIT_FSIZE, &limit);
-        try {
-            if (withOiio) writeSrgb8ImageWithOiio(path, noise());
-            else writeSrgb8Png(path, noise());
-        } catch (const InputError& error) {
-            _exit(std::string(error.what()).find(path.filename().string()) != std::string::npos ? 2 : 3);
-        } catch (...) {
-            _exit(4);
-        }
-        _exit(1);
+    rlimit saved{};
+    getrlimit(RLIMIT_FSIZE, &saved);
+    rlimit limited = saved;
+    limited.rlim_cur = kLimit;
+    auto previous = std::signal(SIGXFSZ, SIG_IGN);
+    setrlimit(RLIMIT_FSIZE, &limited);
+    int outcome = 1;
+    try {
+        if (withOiio) writeSrgb8ImageWithOiio(path, noise());
+        else writeSrgb8Png(path, noise());
+    } catch (const InputError& error) {
+        outcome = std::string(error.what()).find(path.filename().string()) != std::string::npos ? 2 : 3;
     }
-    int status = 0;
-    waitpid(pid, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 100 + WTERMSIG(status);
+    setrlimit(RLIMIT_FSIZE, &saved);
+    std::signal(SIGXFSZ, previous);
+    return outcome;
 }
 
 }  // namespace
