@@ -4,8 +4,9 @@
 // reference and tiled back ends must produce identical framebuffers (every colour and
 // depth sample bit for bit: their contract, raster_backend.hpp). A difference aborts.
 //
-// The input (fuzz_bytes.hpp decodes the numbers): width, height, samples, a flag byte
-// (blend, double-sided, Lambert, depth write, mirrored, texture, LOD rule), then vertices of
+// The input (fuzz_bytes.hpp decodes the numbers): width, height (its top bit: draw inside
+// beginFrame/endFrame), samples, a flag byte (blend, double-sided, Lambert or unlit, depth
+// write, mirrored, texture, LOD rule; the metallic-roughness shader is not fuzzed), then vertices of
 // x, y, z, w, RGBA, normal, UV, three at a time. Each triangle goes through clipToFrustum,
 // divideByW, mapNdcToScreen, triangulatePolygon and back-face culling as renderScene does;
 // its first edge also goes down the line path and its last vertex down the point path.
@@ -109,7 +110,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // costs more than the work (the contract tests check every thread count).
     static const ThreadLimit oneThread(1);
     fuzz::FuzzBytes in(data, size);
-    const Viewport viewport{1 + static_cast<int>(in.choice(kMaxWidth)), 1 + static_cast<int>(in.choice(kMaxHeight))};
+    const int width = 1 + static_cast<int>(in.choice(kMaxWidth));
+    const std::uint8_t heightByte = in.byte();
+    const Viewport viewport{width, 1 + (heightByte & 0x7f) % kMaxHeight};
+    const bool inAFrame = heightByte & 0x80;  // beginFrame … endFrame: the tiled back end holds opaque draws back
     const int samples = kSampleCounts[in.choice(std::size(kSampleCounts))];
     const std::uint8_t flags = in.byte();
     const bool blend = flags & 1, doubleSided = flags & 2, lambert = flags & 4, noDepthWrite = flags & 8,
@@ -124,7 +128,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
     Material material;
     material.doubleSided = doubleSided;
-    material.unlit = !lambert;
+    material.shading = lambert ? ShadingModel::Lambert : ShadingModel::Unlit;
     if (blend) material.alphaMode = AlphaMode::Blend;
     if (textured) material.baseColorTexture.texture = checkerTexture();
     std::vector<EyeSpaceLight> lights(2);
@@ -143,9 +147,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         Framebuffer& target = framebuffers.emplace_back(viewport.width, viewport.height, samples);
         target.clear(Vec4f{0.1f, 0.2f, 0.3f, 1.0f});
         std::unique_ptr<RasterBackend> backend = makeRasterBackend(kind);
+        if (inAFrame) backend->beginFrame(target);
         backend->drawTriangles(primitives.triangles, state, target);
         backend->drawLines(primitives.lines, state, target);
         backend->drawPoints(primitives.points, state, target);
+        if (inAFrame) backend->endFrame(target);
     }
     if (!framebuffers[0].identicalTo(framebuffers[1])) {
         std::fprintf(stderr, "fuzz_geometry: the tiled back end's framebuffer differs from the reference's\n");
