@@ -1,10 +1,11 @@
 // A scratch file for fuzz targets whose code under test reads files by name (the glTF
 // loader, the comparison reader): the bytes are written to a private directory, made once
-// per process under /dev/shm (memory, fast) or $TMPDIR, and removed when the process exits.
+// per process under $RASTERPIPE_FUZZ_SCRATCH (tools/fuzz sets it, and removes it after the
+// run), else /dev/shm (memory, fast) or the temporary directory, and removed at exit.
 //
 // Implements: the directory and writing one named file in it.
-// Does not implement: cleanup after a crash (libFuzzer leaves through _exit or a signal; the
-// directory is then left behind, named rasterpipe-fuzz-XXXXXX).
+// Does not implement: cleanup when libFuzzer leaves through _Exit (at -max_total_time, on a
+// crash): the directory, rasterpipe-fuzz-XXXXXX, is then left behind, hence tools/fuzz's own.
 #pragma once
 
 #include <cstddef>
@@ -20,7 +21,9 @@ namespace rasterpipe::fuzz {
 inline const std::filesystem::path& scratchDirectory() {
     static const std::filesystem::path directory = [] {
         std::error_code error;
-        std::filesystem::path base = std::filesystem::is_directory("/dev/shm", error)
+        const char* chosen = std::getenv("RASTERPIPE_FUZZ_SCRATCH");
+        std::filesystem::path base = chosen && *chosen ? std::filesystem::path(chosen)
+                                     : std::filesystem::is_directory("/dev/shm", error)
                                          ? std::filesystem::path("/dev/shm")
                                          : std::filesystem::temp_directory_path();
         std::string pattern = (base / "rasterpipe-fuzz-XXXXXX").string();
@@ -28,12 +31,15 @@ inline const std::filesystem::path& scratchDirectory() {
             std::perror("fuzz: cannot make a scratch directory");
             std::abort();
         }
-        std::atexit([] {
-            std::error_code ignored;
-            std::filesystem::remove_all(scratchDirectory(), ignored);
-        });
         return std::filesystem::path(pattern);
     }();
+    // Registered once `directory` is made, so that at exit it runs before `directory` is
+    // destroyed (exit runs atexit functions and static destructors in reverse order).
+    static const bool removedAtExit = std::atexit([] {
+        std::error_code ignored;
+        std::filesystem::remove_all(scratchDirectory(), ignored);
+    }) == 0;
+    (void)removedAtExit;
     return directory;
 }
 
