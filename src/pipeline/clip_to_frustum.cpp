@@ -48,6 +48,12 @@ ClippedPolygon clipToFrustum(const ClipSpaceTriangle& triangle) {
         return result;
     }
     if (allOr == 0) {  // every vertex inside every plane: the triangle as it is
+        for (const ClipSpaceVertex& v : triangle.vertices) {
+            if (v.position.w < kMinVisibleClipW) {  // 1/w would overflow; (0, 0, 0, 0) is inside every plane
+                result.unrepresentable = true;
+                return result;
+            }
+        }
         for (int i = 0; i < 3; ++i) {
             result.vertices[static_cast<std::size_t>(i)].vertex = triangle.vertices[i];
             result.vertices[static_cast<std::size_t>(i)].weights =
