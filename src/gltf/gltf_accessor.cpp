@@ -116,6 +116,7 @@ int componentsOfType(int type) {
         case TINYGLTF_TYPE_VEC2: return 2;
         case TINYGLTF_TYPE_VEC3: return 3;
         case TINYGLTF_TYPE_VEC4: return 4;
+        case TINYGLTF_TYPE_MAT4: return 16;  // inverseBindMatrices (§3.7.3.1), column-major
         default: return 0;
     }
 }

@@ -9,7 +9,8 @@
 // accessor and view ranges, strides, alignment, sparse index order and range, absurd counts,
 // and the memory the values take (checked against the budget before they are allocated).
 // Non-finite floats are returned as they are: the mesh reader drops the vertices that hold them.
-// Does not implement: MAT2/MAT3/MAT4 accessors (only skins use them; rasterpipe ignores skins).
+// MAT4 reads as 16 components, column-major (skins' inverseBindMatrices).
+// Does not implement: MAT2/MAT3 accessors (their columns are padded; nothing uses them).
 #pragma once
 
 #include <cstddef>
@@ -52,7 +53,8 @@ AccessorValues readAccessor(const tinygltf::Model& model, int index, const std::
 IndexAccessorValues readIndexAccessor(const tinygltf::Model& model, int index, const std::string& file,
                                       const std::string& usedBy, const InputPolicy& input = {});
 
-// The number of components of a TINYGLTF_TYPE_* (1 … 4; 0 for matrices and unknown types).
+// The number of components of a TINYGLTF_TYPE_* (1 … 4, 16 for MAT4; 0 for MAT2, MAT3 and
+// unknown types).
 int componentsOfType(int type);
 
 }  // namespace rasterpipe::gltf

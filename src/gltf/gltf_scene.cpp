@@ -13,10 +13,12 @@
 #include <rasterpipe/io/input_error.hpp>
 #include <rasterpipe/math/transforms.hpp>
 
+#include "gltf_animator.hpp"
 #include "gltf_document_checks.hpp"
 #include "gltf_geometry.hpp"
 #include "gltf_images.hpp"
 #include "gltf_materials.hpp"
+#include "gltf_node_transform.hpp"
 #include "gltf_source.hpp"
 
 namespace rasterpipe {
@@ -42,72 +44,6 @@ constexpr std::size_t kMaxNodeDepth = 1024;
 constexpr double kAutoCameraFovYDegrees = 40.0;
 
 std::string indexPlace(const char* array, std::size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
-
-double checkedNumber(double v, const std::string& file, const std::string& place) {
-    if (!std::isfinite(v)) throw InputError(file, place, "expected a finite number");
-    return v;
-}
-
-// A node's local TM (§3.5.2): its matrix (column-major) or T · R · S.
-Mat4d localTransform(const tinygltf::Node& node, const std::string& file, const std::string& place) {
-    if (!node.matrix.empty()) {
-        if (node.matrix.size() != 16) throw InputError(file, place + ".matrix", "expected 16 numbers");
-        if (!node.translation.empty() || !node.rotation.empty() || !node.scale.empty()) {
-            throw InputError(file, place, "has both a matrix and TRS properties (§3.5.2 allows one or the other)");
-        }
-        double values[16];
-        for (int i = 0; i < 16; ++i) values[i] = checkedNumber(node.matrix[i], file, place + ".matrix");
-        Mat4d m = Mat4d::fromColumnMajor(values);
-        if (!m.isAffine()) throw InputError(file, place + ".matrix", "the last row must be 0, 0, 0, 1 (§3.5.2)");
-        return m;
-    }
-    Mat4d t = Mat4d::identity(), r = Mat4d::identity(), s = Mat4d::identity();
-    if (!node.translation.empty()) {
-        if (node.translation.size() != 3) throw InputError(file, place + ".translation", "expected 3 numbers");
-        t = translate(Vec3d{checkedNumber(node.translation[0], file, place + ".translation"),
-                            checkedNumber(node.translation[1], file, place + ".translation"),
-                            checkedNumber(node.translation[2], file, place + ".translation")});
-    }
-    if (!node.rotation.empty()) {
-        if (node.rotation.size() != 4) throw InputError(file, place + ".rotation", "expected 4 numbers (x, y, z, w)");
-        // glTF stores the unit quaternion as (x, y, z, w); rasterpipe's convention is [s, v].
-        double x = checkedNumber(node.rotation[0], file, place + ".rotation");
-        double y = checkedNumber(node.rotation[1], file, place + ".rotation");
-        double z = checkedNumber(node.rotation[2], file, place + ".rotation");
-        double w = checkedNumber(node.rotation[3], file, place + ".rotation");
-        double len = std::sqrt(x * x + y * y + z * z + w * w);
-        if (!(len > 0)) throw InputError(file, place + ".rotation", "the quaternion is zero");
-        x /= len, y /= len, z /= len, w /= len;
-        Mat3d q = Mat3d::fromRows({1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
-                                  {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
-                                  {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)});
-        r = Mat4d::fromMat3(q);
-    }
-    if (!node.scale.empty()) {
-        if (node.scale.size() != 3) throw InputError(file, place + ".scale", "expected 3 numbers");
-        s = scale(Vec3d{checkedNumber(node.scale[0], file, place + ".scale"),
-                        checkedNumber(node.scale[1], file, place + ".scale"),
-                        checkedNumber(node.scale[2], file, place + ".scale")});
-    }
-    return t * r * s;
-}
-
-// The rigid part of a camera node's world TM: §3.10.1 says camera nodes should not scale;
-// if one does, its axes are re-normalised (Gram–Schmidt) so that the view stays rigid.
-Mat4d rigidPart(const Mat4d& m) {
-    Vec3d x = normalize(m.column(0).xyz());
-    Vec3d y = m.column(1).xyz();
-    y = normalize(y - x * dot(x, y));
-    Vec3d z = cross(x, y);
-    Mat4d r = Mat4d::identity();
-    for (int i = 0; i < 3; ++i) {
-        r.m[i][0] = x[i];
-        r.m[i][1] = y[i];
-        r.m[i][2] = z[i];
-        r.m[i][3] = m.m[i][3];
-    }
-    return r;
-}
 
 Camera cameraFrom(const tinygltf::Camera& c, const std::string& file, const std::string& place) {
     Camera camera;
@@ -244,7 +180,8 @@ tinygltf::Model loadModel(const std::filesystem::path& path, ImageDecoder& image
 
 }  // namespace
 
-GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int> sceneIndex, const InputPolicy& input) {
+GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int> sceneIndex, const InputPolicy& input,
+                            const std::optional<std::string>& animation) {
     const std::string file = path.string();
     GltfContent content;
     ImageDecoder images(file, input);
@@ -283,6 +220,7 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
     std::map<int, Material> materials;
     std::size_t totalVertices = 0;
     gltf::NonFiniteTally nonFinite;
+    std::vector<gltf::InstanceSource> sources;  // parallel to content.instances, for the animator
     struct Pending {
         int node;
         Mat4d parentToWorld;
@@ -309,14 +247,11 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
                                               " levels deep (a fixed limit, docs/reliability.md, \"Limits\")");
         }
         const tinygltf::Node& node = model.nodes[n];
-        const Mat4d world = item.parentToWorld * localTransform(node, file, place);
+        const Mat4d world = item.parentToWorld * gltf::composeLocalTransform(gltf::readNodeTrs(node, file, place));
         if (!world.isFinite()) {
             content.warnings.push_back(file + ": " + place + ": its world transform overflows (not finite after "
                                        "concatenating its ancestors' transforms); the node and its children are not drawn");
             continue;
-        }
-        if (node.skin >= 0) {
-            content.warnings.push_back(file + ": " + place + ": skinning is not implemented; the mesh is drawn in its bind pose");
         }
         if (node.mesh >= 0) {
             if (static_cast<std::size_t>(node.mesh) >= model.meshes.size()) {
@@ -327,10 +262,6 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
             } else {
                 const tinygltf::Mesh& mesh = model.meshes[static_cast<std::size_t>(node.mesh)];
                 for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
-                    if (!mesh.primitives[p].targets.empty() && p == 0 && !meshes.count({node.mesh, 0})) {
-                        content.warnings.push_back(file + ": " + indexPlace("meshes", static_cast<std::size_t>(node.mesh)) +
-                                                   ": morph targets are not implemented; the base shape is drawn");
-                    }
                     const std::string primitivePlace = indexPlace("meshes", static_cast<std::size_t>(node.mesh)) + "." + indexPlace("primitives", p);
                     auto key = std::make_pair(node.mesh, static_cast<int>(p));
                     auto it = meshes.find(key);
@@ -362,6 +293,7 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
                     instance.modelToWorld = world;
                     instance.material = m->second;
                     content.instances.push_back(std::move(instance));
+                    sources.push_back({item.node, node.mesh, static_cast<int>(p)});
                 }
             }
         }
@@ -372,10 +304,11 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
             const tinygltf::Camera& c = model.cameras[static_cast<std::size_t>(node.camera)];
             GltfCameraInstance instance;
             instance.cameraIndex = node.camera;
+            instance.node = item.node;
             instance.name = c.name.empty() ? node.name : c.name;
             instance.nodeName = node.name;
             instance.camera = cameraFrom(c, file, indexPlace("cameras", static_cast<std::size_t>(node.camera)));
-            instance.camera.cameraToWorld = rigidPart(world);
+            instance.camera.cameraToWorld = gltf::rigidPart(world);
             content.cameras.push_back(std::move(instance));
         }
         auto light = node.extensions.find("KHR_lights_punctual");
@@ -391,6 +324,9 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
         }
     }
     if (nonFinite.vertices > 0) content.warnings.push_back(nonFinite.warning(file));
+    // Skins, morph targets and animations (gltf_animator.hpp): the instances as at time 0.
+    content.animator = gltf::buildGltfAnimator(model, content.instances, sources, animation, file);
+    if (content.animator) content.animator->poseInstances(content.instances, 0.0);
     return content;
 }
 
@@ -426,9 +362,10 @@ Camera frameBoundingSphere(const std::vector<MeshInstance>& instances, double as
     return camera;
 }
 
-Scene loadGltfScene(const std::filesystem::path& path, const GltfLoadOptions& options) {
+Scene loadGltfScene(const std::filesystem::path& path, const GltfLoadOptions& options,
+                    const std::optional<std::string>& animation) {
     const std::string file = path.string();
-    GltfContent content = loadGltfContent(path, options.sceneIndex, options.input);
+    GltfContent content = loadGltfContent(path, options.sceneIndex, options.input, animation);
     Scene scene;
     scene.sourcePath = file;
     scene.instances = std::move(content.instances);
@@ -461,6 +398,11 @@ Scene loadGltfScene(const std::filesystem::path& path, const GltfLoadOptions& op
         }
     } else {
         scene.camera = frameBoundingSphere(scene.instances, static_cast<double>(scene.width) / scene.height);
+    }
+    if (content.animator) {
+        auto posing = content.animator->withCamera(chosen ? chosen->node : -1);
+        posing->pose(scene, 0.0);
+        scene.animation = std::move(posing);
     }
     return scene;
 }

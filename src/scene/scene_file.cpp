@@ -19,17 +19,33 @@ bool hasExtension(const std::filesystem::path& path, std::initializer_list<const
     return false;
 }
 
-Scene loadSceneFile(const std::filesystem::path& path, const GltfLoadOptions& gltf) {
-    if (hasExtension(path, {".gltf", ".glb"})) return loadGltfScene(path, gltf);
+namespace {
+
+Scene loadUnposed(const std::filesystem::path& path, const GltfLoadOptions& gltf, const AnimationChoice& choice) {
+    if (hasExtension(path, {".gltf", ".glb"})) return loadGltfScene(path, gltf, choice.animation);
     if (hasExtension(path, {".json"})) {
         if (gltf.sceneIndex || gltf.camera) throw InputError(path.string(), "", "--scene and --camera are for glTF files");
+        // A JSON scene's tracks are one animation.
+        if (choice.animation && *choice.animation != "all" && *choice.animation != "0") {
+            throw InputError(path.string(), "--animation", "a JSON scene has one animation (its \"animation\" tracks): use 0 or all");
+        }
         return loadJsonScene(path, gltf.input);
     }
     throw InputError(path.string(), "", "unknown scene type: expected .json, .gltf or .glb");
 }
 
-Scene loadSceneFile(const std::filesystem::path& path, const GltfLoadOptions& gltf, const ImageSizeOverride& size) {
-    Scene scene = loadSceneFile(path, gltf);
+}  // namespace
+
+Scene loadSceneFile(const std::filesystem::path& path, const GltfLoadOptions& gltf, const AnimationChoice& choice) {
+    Scene scene = loadUnposed(path, gltf, choice);
+    // The loaders pose at time 0; --time poses again (a still scene has nothing to pose).
+    if (choice.time && scene.animation) scene.animation->pose(scene, *choice.time);
+    return scene;
+}
+
+Scene loadSceneFile(const std::filesystem::path& path, const GltfLoadOptions& gltf, const ImageSizeOverride& size,
+                    const AnimationChoice& choice) {
+    Scene scene = loadSceneFile(path, gltf, choice);
     std::optional<int> width = size.width, height = size.height;
     if (width && !height) {
         height = std::max(1, static_cast<int>(std::lround(static_cast<double>(*width) * scene.height / scene.width)));

@@ -9,6 +9,7 @@ rasterpipe_add_unit_test(orientation_tests
     test_orthonormalize.cpp
     test_drift.cpp
     test_interpolation.cpp
+    test_representation_lerp.cpp
     test_spec.cpp
   LIBS rasterpipe_orientation)
 

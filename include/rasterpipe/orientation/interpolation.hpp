@@ -6,14 +6,16 @@
 //    by default along the shorter of the two arcs (b is replaced by −b when a · b < 0;
 //    −b is the same rotation). The arc angle is 2 atan2(‖b − a‖, ‖b + a‖), accurate for
 //    nearly equal and nearly opposite quaternions; below kSlerpLinearAngle it falls back to
-//    normalized linear interpolation, which agrees with slerp to O(Ω³).
+//    normalized linear interpolation, which agrees with slerp to O(Ω³). t = 0 and t = 1 give
+//    the (normalized) endpoints exactly.
 //  * QuaternionSpline: squad (Shoemake's spherical quadrangle) through keyframes, C¹ in
 //    time — the angular velocity is continuous across keyframes, which piecewise slerp's is
 //    not.
 //  * lerpFixedAngles: linear interpolation of fixed-angle triples, the naive method the
 //    notes warn about ("Interpolating FA representations does not produce intuitive
 //    rotation because of gimbal lock"); kept so the tests can show it is a different path.
-// Does not implement: Bézier / de Casteljau quaternion curves (squad serves the same purpose).
+// Does not implement: Bézier / de Casteljau quaternion curves (squad serves the same purpose);
+// the other representations' linear interpolations (representation_lerp.hpp).
 #pragma once
 
 #include <cmath>
@@ -35,6 +37,9 @@ template <typename T>
 Quaternion<T> slerp(const Quaternion<T>& from, const Quaternion<T>& to, T t, bool shortestArc = true) {
     Quaternion<T> a = unit(from), b = unit(to);
     if (shortestArc && dot(a, b) < T(0)) b = -b;
+    // Exact endpoints: the weights sin(Ω)/sin(Ω) and sin(0) would be 1 and 0 only to rounding.
+    if (t == T(0)) return a;
+    if (t == T(1)) return b;
     T arc = T(2) * std::atan2(length(b - a), length(b + a));  // angle between a and b in 4D
     if (arc < T(kSlerpLinearAngle)) return unit(a * (T(1) - t) + b * t);
     T sinArc = std::sin(arc);

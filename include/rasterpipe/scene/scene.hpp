@@ -14,6 +14,7 @@
 #include <rasterpipe/scene/camera.hpp>
 #include <rasterpipe/scene/environment_light.hpp>
 #include <rasterpipe/scene/material.hpp>
+#include <rasterpipe/scene/scene_animation.hpp>
 
 namespace rasterpipe {
 
@@ -56,6 +57,8 @@ struct Scene {
     // Problems a loader could go on after ("FILE: PLACE: PROBLEM"), e.g. a missing glTF
     // texture; `rasterpipe render` prints them to stderr.
     std::vector<std::string> warnings;
+    // What the scene's animations move (null for a still scene): scene_animation.hpp.
+    std::shared_ptr<const SceneAnimation> animation;
 };
 
 }  // namespace rasterpipe
