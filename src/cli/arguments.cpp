@@ -55,6 +55,7 @@ bool ArgumentCursor::takeSceneArgument(const std::string& word, SceneArguments& 
         scene.gltf.sceneIndex = text == "0" ? 0 : parsePositiveInt(word, text);
     } else if (word == "--camera") {
         scene.gltf.camera = valueFor(word);
+    } else if (parseAnimationOption(word, *this, scene.animation)) {
     } else if (!word.empty() && word[0] == '-') {
         return false;
     } else if (scene.path.empty()) {
@@ -99,6 +100,19 @@ int ArgumentCursor::parseThreadCount(const std::string& option, const std::strin
         throw InputError("", option, "must be at most " + std::to_string(kMaxThreads) + ", got " + text);
     }
     return value;
+}
+
+bool parseAnimationOption(const std::string& word, ArgumentCursor& cursor, AnimationChoice& choice) {
+    if (word == "--animation") {
+        const std::string& text = cursor.valueFor(word);
+        if (text.empty()) throw InputError("", word, "expected an index, a name or all");
+        choice.animation = text;
+    } else if (word == "--time") {
+        choice.time = ArgumentCursor::parseDouble(word, cursor.valueFor(word));
+    } else {
+        return false;
+    }
+    return true;
 }
 
 bool parseBackendOption(const std::string& word, ArgumentCursor& cursor, BackendOptions& options) {

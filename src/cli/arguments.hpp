@@ -33,6 +33,7 @@ struct SceneArguments {
     ImageSizeOverride size;
     GltfLoadOptions gltf;
     std::optional<std::uint64_t> maxMemory;  // --max-memory; defaultMemoryLimit() otherwise
+    AnimationChoice animation;  // --animation N|NAME|all, --time T
 };
 
 // The help text of --allow-outside and --max-memory, the same for every command.
@@ -101,6 +102,17 @@ inline constexpr const char* kBackendOptionsUsage =
                            visible (default on; the picture is the same either way, off
                            measures shading every fragment, docs/performance.md)
 )";
+
+// The help text of --animation and --time, the same for every command that loads a scene.
+inline constexpr const char* kAnimationOptionsUsage =
+    R"(  --animation N|NAME|all   the animations to play: glTF animation N or NAME, or all of them
+                           together (default); a JSON scene's tracks are animation 0
+  --time T                 pose the scene at T seconds (default 0); before the first key and
+                           after the last the animation holds its end values
+)";
+
+// Consumes --animation or --time (and its value); false for any other word.
+bool parseAnimationOption(const std::string& word, ArgumentCursor& cursor, AnimationChoice& choice);
 
 // Consumes `word` (and its value) when it is one of BackendOptions; false otherwise.
 bool parseBackendOption(const std::string& word, ArgumentCursor& cursor, BackendOptions& options);

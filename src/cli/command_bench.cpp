@@ -58,6 +58,7 @@ options:
                            stages reads the clock once per fragment batch
 )" + std::string(kShadingOptionsUsage) + std::string(kBackendOptionsUsage) + R"(  --scene N                glTF: bench scene N instead of the default scene
   --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
+  --animation N|NAME|all, --time T   as for render: bench the frame at time T
 )" + std::string(kInputOptionsUsage) + R"(
 exit codes: 0 measured, 2 bad input or usage, or over a limit, 3 internal error,
 4 the OpenImageIO module is missing (README.md, "Exit codes")
@@ -100,7 +101,7 @@ int runBench(const Arguments& args) {
     SceneArguments& s = o.bench.scene;
     MemoryBudget budget = makeMemoryBudget(s.maxMemory);
     s.gltf.input.memory = &budget;
-    Scene scene = loadSceneFile(s.path, s.gltf, s.size);
+    Scene scene = loadSceneFile(s.path, s.gltf, s.size, s.animation);
     double loadMs = millisecondsSince(loadStart);
     printSceneWarnings("bench", scene);
 

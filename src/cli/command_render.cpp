@@ -50,7 +50,7 @@ options:
                            from each pixel's own derivatives (docs/scene-format.md)
 )" + std::string(kShadingOptionsUsage) + std::string(kBackendOptionsUsage) + R"(  --scene N                glTF: render scene N instead of the default scene
   --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
-)" + std::string(kInputOptionsUsage) + R"(  --stats                  print the time of each stage and what each stage did with the
+)" + std::string(kAnimationOptionsUsage) + std::string(kInputOptionsUsage) + R"(  --stats                  print the time of each stage and what each stage did with the
                            triangles and fragments (three lines after the summary)
   -q, --quiet              print nothing on success
 
@@ -69,6 +69,7 @@ struct RenderCommandOptions {
     ShadingArguments shading;
     GltfLoadOptions gltf;
     std::optional<std::uint64_t> maxMemory;
+    AnimationChoice animation;
     bool quiet = false;
     bool stats = false;
 };
@@ -106,6 +107,7 @@ RenderCommandOptions parseRenderArguments(const Arguments& args) {
             else o.gltf.sceneIndex = ArgumentCursor::parsePositiveInt(word, text);
         } else if (word == "--camera") {
             o.gltf.camera = cursor.valueFor(word);
+        } else if (parseAnimationOption(word, cursor, o.animation)) {
         } else if (word == "--stats") {
             o.stats = true;
         } else if (word == "-q" || word == "--quiet") {
@@ -141,7 +143,7 @@ int runRender(const Arguments& args) {
     auto start = std::chrono::steady_clock::now();
     MemoryBudget budget = makeMemoryBudget(o.maxMemory);
     o.gltf.input.memory = &budget;
-    Scene scene = loadSceneFile(scenePath, o.gltf, {o.width, o.height, o.samples});
+    Scene scene = loadSceneFile(scenePath, o.gltf, {o.width, o.height, o.samples}, o.animation);
     printSceneWarnings("render", scene);
     if (o.background) scene.background = srgbToLinear(*o.background);
 

@@ -50,6 +50,7 @@ options:
   --width W, --height H    picture size (default: the scene's aspect ratio, fitted to 400x300)
   --samples N              samples per pixel (default: the scene's)
 )" + std::string(kBackendOptionsUsage) + R"(  --scene N, --camera N|NAME   glTF: as for render
+  --animation N|NAME|all, --time T   as for render: the pictures of the frame at time T
 )" + std::string(kInputOptionsUsage) + R"(  --force                  replace files of the five names above even when DIR is not an
                            earlier stages output (without it, stages replaces them only when
                            DIR/stages.json is one it wrote; other files are never touched)
@@ -134,7 +135,7 @@ int runStages(const Arguments& args) {
 
     MemoryBudget budget = makeMemoryBudget(o.scene.maxMemory);
     o.scene.gltf.input.memory = &budget;
-    Scene scene = loadSceneFile(o.scene.path, o.scene.gltf);
+    Scene scene = loadSceneFile(o.scene.path, o.scene.gltf, o.scene.animation);
     printSceneWarnings("stages", scene);
     std::optional<int> width = o.scene.size.width, height = o.scene.size.height;
     double aspect = static_cast<double>(scene.width) / scene.height;

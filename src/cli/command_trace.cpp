@@ -55,6 +55,7 @@ options:
                            tiled one renders the same frame, bit for bit (said on stderr)
   --threads N              as for render
   --scene N, --camera N|NAME   glTF: as for render
+  --animation N|NAME|all, --time T   as for render: trace the frame at time T
   --lights, --shader, --environment…   as for render (the final pixel value is
                            reported before tone mapping: linear, sRGB-encoded, clamped)
 )" + std::string(kInputOptionsUsage) + R"(
@@ -112,7 +113,7 @@ int runTrace(const Arguments& args) {
     // The same size rules as `rasterpipe render`, so a trace describes the same image.
     MemoryBudget budget = makeMemoryBudget(o.scene.maxMemory);
     o.scene.gltf.input.memory = &budget;
-    Scene scene = loadSceneFile(o.scene.path, o.scene.gltf, o.scene.size);
+    Scene scene = loadSceneFile(o.scene.path, o.scene.gltf, o.scene.size, o.scene.animation);
     printSceneWarnings("trace", scene);
 
     debug::TraceRequest request;

@@ -4,4 +4,5 @@ rasterpipe_add_unit_test(animation_tests
     test_position_curve.cpp
     test_arc_length.cpp
     test_easing.cpp
+    test_keyframe_sampler.cpp
   LIBS rasterpipe_animation)

@@ -1,7 +1,7 @@
 # glTF 2.0 loading, bad input, large-world precision, golden images of every feature, and the
 # differential test against Mesa's llvmpipe (gl_reference/, built when EGL and GLES are found).
 rasterpipe_add_unit_test(gltf_tests
-  SOURCES test_gltf_loader.cpp test_gltf_errors.cpp test_large_world.cpp test_json_scene_format.cpp test_gltf_mutations.cpp
+  SOURCES test_gltf_loader.cpp test_gltf_errors.cpp test_large_world.cpp test_json_scene_format.cpp test_gltf_mutations.cpp test_gltf_animation.cpp
   LIBS rasterpipe_gltf rasterpipe_scene rasterpipe_pipeline rasterpipe_image rasterpipe_oiio_module_code)
 
 # One golden test per feature; 160×120, one sample: pixel-centre sampling, no coverage sums,
