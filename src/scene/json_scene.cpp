@@ -19,6 +19,8 @@
 #include <rasterpipe/scene/json_reader.hpp>
 #include <rasterpipe/scene/primitives.hpp>
 
+#include "json_animation.hpp"
+
 namespace rasterpipe {
 
 namespace {
@@ -364,7 +366,7 @@ Scene parseJsonScene(const std::string& text, const std::string& fileName, const
     nlohmann::json document = JsonReader::parseDocument(text, fileName);
     JsonReader root(document, fileName, "");
     root.requireObject();
-    root.rejectUnknownKeys({"$schema", "format", "image", "background", "handedness", "units", "camera", "lights", "objects"});
+    root.rejectUnknownKeys({"$schema", "format", "image", "background", "handedness", "units", "camera", "lights", "objects", "animation"});
     if (root.has("format") && root.child("format").string() != "rasterpipe-scene-1") {
         root.child("format").fail("expected \"rasterpipe-scene-1\"");
     }
@@ -396,18 +398,27 @@ Scene parseJsonScene(const std::string& text, const std::string& fileName, const
         JsonReader lights = root.child("lights");
         for (std::size_t i = 0; i < lights.arraySize(); ++i) scene.lights.push_back(readLight(lights.element(i), leftHanded));
     }
+    std::vector<JsonObjectPlacement> placements;
     if (root.has("objects")) {
         JsonReader objects = root.child("objects");
         for (std::size_t i = 0; i < objects.arraySize(); ++i) {
             JsonReader object = objects.element(i);
             object.requireObject();
+            placements.push_back({object, scene.instances.size(), 0});
             if (object.has("gltf")) {
                 if (object.has("primitive")) object.fail("give either \"primitive\" or \"gltf\", not both");
                 readGltfObject(object, leftHanded, sceneUnit, fileName, input, scene);
             } else {
                 scene.instances.push_back(readPrimitiveObject(object, leftHanded, sceneUnit));
             }
+            placements.back().instanceCount = scene.instances.size() - placements.back().firstInstance;
         }
+    }
+    if (root.has("animation")) {
+        std::optional<JsonReader> camera;
+        if (root.has("camera")) camera.emplace(root.child("camera"));
+        scene.animation = readJsonAnimation(root.child("animation"), scene, placements, camera ? &*camera : nullptr, leftHanded);
+        scene.animation->pose(scene, 0.0);
     }
     return scene;
 }
