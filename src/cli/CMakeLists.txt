@@ -14,6 +14,7 @@ add_executable(rasterpipe
   command_trace.cpp
   command_stages.cpp
   command_bench.cpp
+  command_animate.cpp
   frame_statistics.cpp
   scene_warnings.cpp)
 # No OpenImageIO here (it costs ~0.5 s of start-up, docs/performance.md, "Start-up"): `compare`, texture
@@ -21,7 +22,7 @@ add_executable(rasterpipe
 # executable and loaded on first use.
 target_link_libraries(rasterpipe PRIVATE
   rasterpipe_scene rasterpipe_pipeline rasterpipe_image rasterpipe_io
-  rasterpipe_orientation rasterpipe_parallel rasterpipe_thresholds rasterpipe_oiio_loader rasterpipe_gltf
+  rasterpipe_orientation rasterpipe_animation rasterpipe_parallel rasterpipe_thresholds rasterpipe_oiio_loader rasterpipe_gltf
   rasterpipe_debug rasterpipe_cli_support rasterpipe_warnings)
 add_dependencies(rasterpipe rasterpipe_oiio_module)
 target_link_libraries(rasterpipe PRIVATE nlohmann_json::nlohmann_json)

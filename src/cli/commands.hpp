@@ -16,5 +16,6 @@ int runCompare(const Arguments& args);  // command_compare.cpp (runs in the Open
 int runTrace(const Arguments& args);    // command_trace.cpp
 int runStages(const Arguments& args);   // command_stages.cpp
 int runBench(const Arguments& args);    // command_bench.cpp
+int runAnimate(const Arguments& args);  // command_animate.cpp
 
 }  // namespace rasterpipe::cli

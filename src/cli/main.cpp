@@ -35,6 +35,9 @@ commands:
                          write one picture per space of the pipeline
   bench SCENE [--frames N] [--backend B] [--threads T]
                          render a scene N times and print its frame times on one line
+  animate SCENE -o frames/%04d.png [--fps F] [--frames A:B | --duration S]
+          [--shard I/N] [--skip-existing]
+                         render an animation frame by frame (docs/distributed.md)
   --version              print the version
 
 every command that loads a SCENE also takes --allow-outside PATH and --max-memory SIZE
@@ -75,6 +78,7 @@ int main(int argc, char** argv) {
         if (command == "trace") return runTrace(args);
         if (command == "stages") return runStages(args);
         if (command == "bench") return runBench(args);
+        if (command == "animate") return runAnimate(args);
         if (command == "--version" || command == "version") {
             std::cout << "rasterpipe " << RASTERPIPE_VERSION << "\n";
             return kExitSuccess;

@@ -1,0 +1,183 @@
+// `rasterpipe animate SCENE -o frames/%04d.png`: an animation rendered frame by frame into a
+// PNG sequence (or one animated GIF), each frame written atomically, on one machine or
+// spread over a scheduler's tasks (animation/frame_plan.hpp, docs/distributed.md).
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include <rasterpipe/animation/frame_plan.hpp>
+#include <rasterpipe/image/png_output.hpp>
+#include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/parallel/thread_limit.hpp>
+#include <rasterpipe/pipeline/render.hpp>
+#include <rasterpipe/scene/scene_file.hpp>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+
+namespace rasterpipe::cli {
+
+namespace {
+
+const std::string kAnimateUsage = R"(usage: rasterpipe animate SCENE -o frames/%04d.png [options]
+
+Renders the scene's animation (glTF animations, JSON scene tracks) frame by frame; frame f
+is the scene at time f / fps. Every frame is written atomically: an interrupted run leaves
+only complete frames, and --skip-existing resumes it.
+
+options:
+  -o, --output PATTERN     frame file names with one %d or %0Nd (frames/%04d.png); the
+                           directory must exist
+  --fps F                  frames per second (default 24)
+  --frames A:B             render frames A to B, inclusive
+  --duration S             render frames 0 .. round(S * fps) - 1 (default: up to the last
+                           key, frame floor(end * fps))
+  --shard I/N              render only the frames f with f mod N = I (0 <= I < N); without it
+                           the shard comes from SLURM_ARRAY_TASK_ID (a Slurm job array) or
+                           JOB_COMPLETION_INDEX (a Kubernetes indexed job, with --shards N)
+  --shards N               the number of shards when the environment gives only the index
+  --skip-existing          leave frames whose file already exists (resume a pre-empted run)
+  --width W, --height H, --samples N, --scene N, --camera N|NAME   as for render
+  --animation N|NAME|all   as for render
+)" + std::string(kBackendOptionsUsage) + R"(  -q, --quiet              no progress output
+
+Progress: a bar on a terminal (stderr), one line per frame otherwise.
+exit codes: 0 every frame of the shard written, 2 bad input, 3 internal error
+)";
+
+// Frames per second above this are a typo.
+constexpr double kMaxFps = 1000;
+
+struct AnimateOptions {
+    SceneArguments scene;
+    BackendOptions backend;
+    std::string output;
+    double fps = 24;
+    std::optional<FrameRange> frames;
+    std::optional<double> duration;
+    std::optional<Shard> shard;
+    std::optional<long> shards;
+    bool skipExisting = false;
+    bool quiet = false;
+};
+
+AnimateOptions parseAnimateArguments(const Arguments& args) {
+    AnimateOptions o;
+    ArgumentCursor cursor(args);
+    while (!cursor.done()) {
+        std::string word = cursor.next();
+        if (word == "-o" || word == "--output") {
+            o.output = cursor.valueFor(word);
+        } else if (word == "--fps") {
+            o.fps = ArgumentCursor::parseDouble(word, cursor.valueFor(word));
+            if (!(o.fps > 0 && o.fps <= kMaxFps)) throw InputError("", word, "must be above 0 and at most 1000");
+        } else if (word == "--frames") {
+            o.frames = parseFrameRange(cursor.valueFor(word));
+        } else if (word == "--duration") {
+            o.duration = ArgumentCursor::parseDouble(word, cursor.valueFor(word));
+        } else if (word == "--shard") {
+            o.shard = parseShard(cursor.valueFor(word));
+        } else if (word == "--shards") {
+            o.shards = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
+        } else if (word == "--skip-existing") {
+            o.skipExisting = true;
+        } else if (word == "-q" || word == "--quiet") {
+            o.quiet = true;
+        } else if (word == "--time") {
+            throw InputError("", word, "animate renders many times: use --frames, --duration and --fps");
+        } else if (parseBackendOption(word, cursor, o.backend) || cursor.takeSceneArgument(word, o.scene)) {
+        } else {
+            throw InputError("", word, "unknown option (see 'rasterpipe animate --help')");
+        }
+    }
+    if (o.scene.path.empty()) throw InputError("", "", "no scene given (see 'rasterpipe animate --help')");
+    if (o.output.empty()) throw InputError("", "", "no output given: use -o frames/%04d.png");
+    if (o.frames && o.duration) throw InputError("", "--duration", "give --frames or --duration, not both");
+    if (o.shard && o.shards) throw InputError("", "--shards", "is for an index from the environment; --shard I/N says both");
+    return o;
+}
+
+// One line per frame when stderr is not a terminal (a log, CI, a scheduler's output file);
+// a bar redrawn in place when it is.
+class Progress {
+public:
+    Progress(std::size_t total, bool quiet) : total_(total), quiet_(quiet), terminal_(isatty(STDERR_FILENO) == 1) {}
+
+    void frameDone(long frame, const std::string& file, bool skipped) {
+        ++done_;
+        if (quiet_) return;
+        if (!terminal_) {
+            std::cerr << "rasterpipe animate: frame " << frame << " (" << done_ << "/" << total_ << ") "
+                      << (skipped ? "exists, skipped: " : "written: ") << file << "\n";
+            return;
+        }
+        constexpr int kBarWidth = 40;
+        int filled = static_cast<int>(kBarWidth * done_ / std::max<std::size_t>(total_, 1));
+        std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#') << std::string(static_cast<std::size_t>(kBarWidth - filled), '.')
+                  << "] " << done_ << "/" << total_ << " frames" << std::flush;
+        if (done_ == total_) std::cerr << "\n";
+    }
+
+private:
+    std::size_t total_, done_ = 0;
+    bool quiet_, terminal_;
+};
+
+}  // namespace
+
+int runAnimate(const Arguments& args) {
+    if (wantsHelp(args)) {
+        std::cout << kAnimateUsage;
+        return kExitSuccess;
+    }
+    AnimateOptions o = parseAnimateArguments(args);
+    if (hasExtension(o.output, {".gif"})) {
+        throw InputError(o.output, "", "animated GIF output is not implemented yet: write a PNG sequence (frames/%04d.png)");
+    }
+    FramePattern pattern(o.output);
+    std::filesystem::path directory = std::filesystem::path(pattern.fileFor(0)).parent_path();
+    if (!directory.empty() && !std::filesystem::is_directory(directory)) throw InputError(o.output, "", "the output directory does not exist");
+    if (!hasExtension(pattern.fileFor(0), {".png"})) throw InputError(o.output, "", "frames are written as .png files");
+
+    Scene scene = loadSceneFile(o.scene.path, o.scene.gltf, o.scene.size, o.scene.animation);
+    for (const std::string& warning : scene.warnings) std::cerr << "rasterpipe animate: warning: " << warning << "\n";
+    const double end = scene.animation ? scene.animation->endTime() : 0.0;
+    FrameRange range = o.frames ? *o.frames : o.duration ? frameRangeForDuration(*o.duration, o.fps) : defaultFrameRange(end, o.fps);
+    Shard shard;
+    if (o.shard) shard = *o.shard;
+    else if (auto fromEnvironment = shardFromEnvironment([](const char* name) { return std::getenv(name); }, o.shards)) shard = *fromEnvironment;
+    else if (o.shards) throw InputError("", "--shards", "no shard index in the environment (JOB_COMPLETION_INDEX, SLURM_ARRAY_TASK_ID): use --shard I/N");
+    std::vector<long> frames = framesOfShard(range, shard);
+    if (!o.quiet) {
+        std::cerr << "rasterpipe animate: " << frames.size() << " of frames " << range.first << ".." << range.last << " at " << o.fps
+                  << " fps" << (shard.source.empty() ? "" : ", shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) + " (" + shard.source + ")")
+                  << "\n";
+    }
+
+    ThreadLimit threadLimit(o.backend.threads);
+    RenderOptions renderOptions;
+    renderOptions.backendKind = o.backend.backend;
+    Progress progress(frames.size(), o.quiet);
+    const bool withAlpha = scene.background.w < 1.0f;
+    for (long frame : frames) {
+        const std::string file = pattern.fileFor(frame);
+        if (o.skipExisting && std::filesystem::exists(file)) {
+            progress.frameDone(frame, file, true);
+            continue;
+        }
+        Scene posed = scene;
+        if (posed.animation) posed.animation->pose(posed, static_cast<double>(frame) / o.fps);
+        RenderResult result = renderScene(posed, renderOptions);
+        writeSrgb8Image(file, encodeToSrgb8(result.framebuffer.resolve(), withAlpha));
+        progress.frameDone(frame, file, false);
+    }
+    return kExitSuccess;
+}
+
+}  // namespace rasterpipe::cli
