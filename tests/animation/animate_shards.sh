@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# `rasterpipe animate`: the frames of --shard I/N, of a Slurm array's environment, of a
+# Kubernetes indexed job's, and of GNU-parallel-style command lines together equal the
+# single-process sequence bit for bit; --skip-existing leaves existing frames alone; bad
+# patterns are rejected with exit 2 and write nothing.
+set -euo pipefail
+rasterpipe=$1
+root=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+scene=$root/scenes/animation/skin.gltf
+common=(--fps 4 --width 96 --height 72 -q)
+fail() { echo "FAIL: $*"; exit 1; }
+
+mkdir "$work/one"
+"$rasterpipe" animate "$scene" -o "$work/one/f%03d.png" "${common[@]}"
+count=$(ls "$work/one" | wc -l)
+[ "$count" = 13 ] || fail "expected frames 0..12 (3 s at 4 fps), got $count files"
+
+check_same() {  # DIR: every frame equals the single-process one
+  [ "$(ls "$1" | wc -l)" = "$count" ] || fail "$1 has $(ls "$1" | wc -l) frames, expected $count"
+  for f in "$work"/one/*.png; do cmp -s "$f" "$1/$(basename "$f")" || fail "$1/$(basename "$f") differs"; done
+}
+
+mkdir "$work/shard"
+for i in 0 1 2; do "$rasterpipe" animate "$scene" -o "$work/shard/f%03d.png" "${common[@]}" --shard $i/3; done
+check_same "$work/shard"
+
+mkdir "$work/slurm"
+for id in 10 11 12 13; do
+  env SLURM_ARRAY_TASK_ID=$id SLURM_ARRAY_TASK_MIN=10 SLURM_ARRAY_TASK_MAX=13 \
+    "$rasterpipe" animate "$scene" -o "$work/slurm/f%03d.png" "${common[@]}"
+done
+check_same "$work/slurm"
+
+mkdir "$work/k8s"
+for index in 0 1; do
+  env JOB_COMPLETION_INDEX=$index "$rasterpipe" animate "$scene" -o "$work/k8s/f%03d.png" "${common[@]}" --shards 2
+done
+check_same "$work/k8s"
+
+# A shard renders only its frames: shard 1/4 of 0..12 is 1, 5, 9.
+mkdir "$work/part"
+"$rasterpipe" animate "$scene" -o "$work/part/f%03d.png" "${common[@]}" --shard 1/4
+[ "$(ls "$work/part" | tr '\n' ' ')" = "f001.png f005.png f009.png " ] || fail "shard 1/4 wrote $(ls "$work/part")"
+
+# --skip-existing: a frame already there is not rewritten (its content here is a marker).
+echo marker > "$work/part/f005.png"
+"$rasterpipe" animate "$scene" -o "$work/part/f%03d.png" "${common[@]}" --skip-existing
+[ "$(cat "$work/part/f005.png")" = marker ] || fail "--skip-existing rewrote an existing frame"
+cmp -s "$work/part/f004.png" "$work/one/f004.png" || fail "--skip-existing did not render a missing frame"
+
+# Bad input: exit 2, nothing written.
+mkdir "$work/bad"
+for pattern in "$work/bad/f.png" "$work/bad/f%d%d.png" "$work/bad/f%s.png"; do
+  set +e
+  "$rasterpipe" animate "$scene" -o "$pattern" "${common[@]}" 2> "$work/err"
+  status=$?
+  set -e
+  [ $status = 2 ] || fail "pattern $pattern: exit $status, expected 2"
+done
+set +e
+"$rasterpipe" animate "$scene" -o "$work/bad/f%03d.png" "${common[@]}" --shard 4/4 2> "$work/err"
+status=$?
+set -e
+[ $status = 2 ] || fail "--shard 4/4: exit $status"
+[ -z "$(ls "$work/bad")" ] || fail "bad input wrote $(ls "$work/bad")"
+echo "animate shards: all checks passed"
