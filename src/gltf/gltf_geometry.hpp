@@ -9,7 +9,8 @@
 // with a non-finite (NaN, infinite) POSITION, NORMAL, COLOR_0 or TEXCOORD value are dropped
 // with every triangle, line or point that uses them, counted in a NonFiniteTally
 // (docs/reliability.md, "Non-finite numbers"). Every attribute that is not read gets a warning.
-// Does not implement: morph targets, skinning (JOINTS_n / WEIGHTS_n are ignored), TANGENT.
+// Does not implement: morph targets and skinning (JOINTS_n / WEIGHTS_n and targets are read
+// by gltf_deformation.hpp and applied per pose).
 #pragma once
 
 #include <cstddef>

@@ -13,15 +13,13 @@
 #include "test_support.hpp"
 
 using namespace rasterpipe;
+using rasterpipe::testing::angleBetween;
 using rasterpipe::testing::maxDifference;
 using rasterpipe::testing::RandomRotations;
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-// The rotation angle between two orientations.
-double angleBetween(const Quaterniond& a, const Quaterniond& b) { return quaternionToAxisAngle(b * inverse(a)).angle; }
 
 // World-frame angular velocity of q(t) by a one-sided finite difference: 2 log(q(t+h) q(t)⁻¹) / h.
 Vec3d angularVelocity(const QuaternionSpline<double>& spline, double t, double h) {

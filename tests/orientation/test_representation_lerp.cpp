@@ -13,16 +13,10 @@
 #include "test_support.hpp"
 
 using namespace rasterpipe;
+using rasterpipe::testing::angleBetween;
 using rasterpipe::testing::maxDifference;
 using rasterpipe::testing::RandomRotations;
-
-namespace {
-
-constexpr double kPi = std::numbers::pi;
-
-double angleBetween(const Quaterniond& a, const Quaterniond& b) { return quaternionToAxisAngle(b * inverse(a)).angle; }
-
-}  // namespace
+using std::numbers::pi;
 
 TEST(SlerpContract, EndpointsExactUnitLengthEqualStepsShortArc) {
     RandomRotations random;
@@ -46,7 +40,7 @@ TEST(SlerpContract, EndpointsExactUnitLengthEqualStepsShortArc) {
         }
         // Shortest arc: towards −b the path is the same (as rotations) and never longer than π.
         EXPECT_LT(angleBetween(slerp(a, -b, 0.5), slerp(a, b, 0.5)), 1e-12);
-        EXPECT_LE(total, kPi + 1e-12);
+        EXPECT_LE(total, pi + 1e-12);
     }
 }
 
@@ -94,7 +88,7 @@ TEST(RepresentationLerp, GimbalLockPathsDifferFromSlerp) {
     // The notes' example: from fixed-xyz (0, 90, 0) to (90, 0, 90). Both ends are the same
     // rotations in every method; the paths between are not.
     AxisOrder xyz{0, 1, 2};
-    FixedAnglesd from{xyz, {0, kPi / 2, 0}}, to{xyz, {kPi / 2, 0, kPi / 2}};
+    FixedAnglesd from{xyz, {0, pi / 2, 0}}, to{xyz, {pi / 2, 0, pi / 2}};
     Quaterniond a = fixedAnglesToQuaternion(from), b = fixedAnglesToQuaternion(to);
     EulerAnglesd eFrom = fixedToEulerAngles(from), eTo = fixedToEulerAngles(to);
     double fixedWorst = 0, eulerWorst = 0, expmapWorst = 0;

@@ -8,6 +8,7 @@
 
 #include <rasterpipe/math/mat3.hpp>
 #include <rasterpipe/math/vec.hpp>
+#include <rasterpipe/orientation/axis_angle.hpp>
 #include <rasterpipe/orientation/quaternion.hpp>
 
 namespace rasterpipe::testing {
@@ -27,6 +28,9 @@ template <typename T>
 T maxDifference(Vec3<T> a, Vec3<T> b) {
     return std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
 }
+
+// The rotation angle between two orientations.
+inline double angleBetween(const Quaterniond& a, const Quaterniond& b) { return quaternionToAxisAngle(b * inverse(a)).angle; }
 
 class RandomRotations {
 public:

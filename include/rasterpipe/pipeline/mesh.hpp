@@ -2,7 +2,8 @@
 //
 // Implements: indexed triangle, line and point lists in object space (glTF strips, fans and
 // loops are expanded to lists by the loader, so every stage sees one topology per kind).
-// Does not implement: skinning or morph targets.
+// Does not implement: skinning or morph targets (a glTF animator makes a deformed mesh per
+// pose instead, src/gltf/gltf_deformation.hpp).
 #pragma once
 
 #include <cstddef>
