@@ -199,7 +199,11 @@ std::shared_ptr<const GltfAnimator> buildGltfAnimator(const tinygltf::Model& mod
         }
         data->instances.push_back(std::move(item));
     }
-    if (data->channels.empty() && !deforms) return nullptr;
+    // The loader keeps singular instances when an animation or a skin may need them; posing
+    // hides them while they are singular.
+    bool anySingular = std::any_of(instances.begin(), instances.end(),
+                                   [](const MeshInstance& i) { return i.modelToWorld.upperLeft3x3().determinant() == 0; });
+    if (data->channels.empty() && !deforms && !anySingular) return nullptr;
     return std::make_shared<GltfAnimator>(std::move(data), -1);
 }
 

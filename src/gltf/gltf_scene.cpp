@@ -257,7 +257,11 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
             if (static_cast<std::size_t>(node.mesh) >= model.meshes.size()) {
                 throw InputError(file, place + ".mesh", "mesh " + std::to_string(node.mesh) + " does not exist");
             }
-            if (world.upperLeft3x3().determinant() == 0) {
+            // A singular TM hides the mesh — unless an animation may make it regular (a scale
+            // animated up from 0) or a skin places the mesh instead (§3.7.3.3): then the
+            // animator draws nothing while it is singular (gltf_animator.hpp).
+            const bool mayBecomeDrawable = !model.animations.empty() || node.skin >= 0;
+            if (world.upperLeft3x3().determinant() == 0 && !mayBecomeDrawable) {
                 content.warnings.push_back(file + ": " + place + ": its world transform is singular; its mesh is not drawn");
             } else {
                 const tinygltf::Mesh& mesh = model.meshes[static_cast<std::size_t>(node.mesh)];

@@ -96,3 +96,14 @@ TEST(GltfAnimation, ChoosingAnAnimation) {
         EXPECT_NE(std::string(error.what()).find("0 (bend)"), std::string::npos) << error.what();
     }
 }
+
+TEST(GltfAnimation, SingularAtRestDrawnOnceScaledUp) {
+    // Rest scale 0: the instance exists but holds nothing while its TM is singular (before
+    // the first key at 0.5 s the first value, 0, holds); at 0.75 s the scale is ½.
+    Scene early = sceneAt("pop_in.gltf", 0.25);
+    ASSERT_EQ(early.instances.size(), 1u);
+    EXPECT_TRUE(early.instances[0].mesh->vertices.empty());
+    Scene later = sceneAt("pop_in.gltf", 0.75);
+    EXPECT_EQ(later.instances[0].mesh->vertices.size(), 24u);
+    EXPECT_NEAR(length(transformDirection(later.instances[0].modelToWorld, Vec3d{1, 0, 0})), 0.5, kTolerance);
+}
