@@ -6,7 +6,8 @@ rasterpipe_add_unit_test(animation_tests
     test_easing.cpp
     test_keyframe_sampler.cpp
     test_frame_plan.cpp
-  LIBS rasterpipe_animation)
+    test_json_tracks.cpp
+  LIBS rasterpipe_animation rasterpipe_scene)
 
 # Golden frames of the demonstration scenes (scenes/animation/, tools/make-animation-scenes),
 # each at a time inside its animation.
