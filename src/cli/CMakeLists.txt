@@ -15,6 +15,7 @@ add_executable(rasterpipe
   command_stages.cpp
   command_bench.cpp
   command_animate.cpp
+  command_drift.cpp
   frame_statistics.cpp
   scene_warnings.cpp)
 # No OpenImageIO here (it costs ~0.5 s of start-up, docs/performance.md, "Start-up"): `compare`, texture

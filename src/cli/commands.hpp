@@ -17,5 +17,6 @@ int runTrace(const Arguments& args);    // command_trace.cpp
 int runStages(const Arguments& args);   // command_stages.cpp
 int runBench(const Arguments& args);    // command_bench.cpp
 int runAnimate(const Arguments& args);  // command_animate.cpp
+int runDrift(const Arguments& args);    // command_drift.cpp
 
 }  // namespace rasterpipe::cli

@@ -38,6 +38,8 @@ commands:
   animate SCENE -o frames/%04d.png [--fps F] [--frames A:B | --duration S]
           [--shard I/N] [--skip-existing]
                          render an animation frame by frame (docs/distributed.md)
+  drift --csv OUT.csv --chart OUT.png [--steps N] [--delta DEG] [--precision float|double]
+                         accumulated round-off of incremental rotation, per update strategy
   --version              print the version
 
 every command that loads a SCENE also takes --allow-outside PATH and --max-memory SIZE
@@ -79,6 +81,7 @@ int main(int argc, char** argv) {
         if (command == "stages") return runStages(args);
         if (command == "bench") return runBench(args);
         if (command == "animate") return runAnimate(args);
+        if (command == "drift") return runDrift(args);
         if (command == "--version" || command == "version") {
             std::cout << "rasterpipe " << RASTERPIPE_VERSION << "\n";
             return kExitSuccess;

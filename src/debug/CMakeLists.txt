@@ -7,6 +7,7 @@ add_library(rasterpipe_debug STATIC
   trace_text.cpp
   trace_target.cpp
   bitmap_font.cpp
+  line_chart.cpp
   stage_recorder.cpp
   stage_pictures.cpp)
 target_include_directories(rasterpipe_debug PUBLIC ${PROJECT_SOURCE_DIR}/include)

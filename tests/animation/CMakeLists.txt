@@ -23,3 +23,5 @@ rasterpipe_add_golden_test(NAME anim_flythrough_t2 SCENE scenes/animation/flythr
 add_test(NAME cli.animate_shards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/animate_shards.sh
   $<TARGET_FILE:rasterpipe> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.animate_shards PROPERTIES LABELS cli)
+add_test(NAME cli.drift_command COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/drift_command.sh $<TARGET_FILE:rasterpipe>)
+set_tests_properties(cli.drift_command PROPERTIES LABELS cli)
