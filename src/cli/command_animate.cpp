@@ -13,6 +13,7 @@
 #include <rasterpipe/animation/frame_plan.hpp>
 #include <rasterpipe/image/png_output.hpp>
 #include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/oiio/oiio_module.hpp>
 #include <rasterpipe/parallel/thread_limit.hpp>
 #include <rasterpipe/pipeline/render.hpp>
 #include <rasterpipe/scene/scene_file.hpp>
@@ -33,7 +34,8 @@ only complete frames, and --skip-existing resumes it.
 
 options:
   -o, --output PATTERN     frame file names with one %d or %0Nd (frames/%04d.png); the
-                           directory must exist
+                           directory must exist. Or one .gif file: an animated GIF, looping,
+                           written through OpenImageIO when every frame is rendered
   --fps F                  frames per second (default 24)
   --frames A:B             render frames A to B, inclusive
   --duration S             render frames 0 .. round(S * fps) - 1 (default: up to the last
@@ -137,13 +139,17 @@ int runAnimate(const Arguments& args) {
         return kExitSuccess;
     }
     AnimateOptions o = parseAnimateArguments(args);
-    if (hasExtension(o.output, {".gif"})) {
-        throw InputError(o.output, "", "animated GIF output is not implemented yet: write a PNG sequence (frames/%04d.png)");
+    // One animated GIF (through the OpenImageIO module), or a sequence of PNG frames.
+    const bool gif = hasExtension(o.output, {".gif"});
+    std::optional<FramePattern> pattern;
+    if (gif) {
+        if (o.shard || o.shards || o.skipExisting) throw InputError(o.output, "", "a GIF is one file: --shard, --shards and --skip-existing are for frame sequences");
+    } else {
+        pattern.emplace(o.output);
+        if (!hasExtension(pattern->fileFor(0), {".png"})) throw InputError(o.output, "", "frames are written as .png files (or give one .gif)");
     }
-    FramePattern pattern(o.output);
-    std::filesystem::path directory = std::filesystem::path(pattern.fileFor(0)).parent_path();
+    std::filesystem::path directory = std::filesystem::path(gif ? o.output : pattern->fileFor(0)).parent_path();
     if (!directory.empty() && !std::filesystem::is_directory(directory)) throw InputError(o.output, "", "the output directory does not exist");
-    if (!hasExtension(pattern.fileFor(0), {".png"})) throw InputError(o.output, "", "frames are written as .png files");
 
     Scene scene = loadSceneFile(o.scene.path, o.scene.gltf, o.scene.size, o.scene.animation);
     for (const std::string& warning : scene.warnings) std::cerr << "rasterpipe animate: warning: " << warning << "\n";
@@ -151,7 +157,8 @@ int runAnimate(const Arguments& args) {
     FrameRange range = o.frames ? *o.frames : o.duration ? frameRangeForDuration(*o.duration, o.fps) : defaultFrameRange(end, o.fps);
     Shard shard;
     if (o.shard) shard = *o.shard;
-    else if (auto fromEnvironment = shardFromEnvironment([](const char* name) { return std::getenv(name); }, o.shards)) shard = *fromEnvironment;
+    else if (gif) {
+    } else if (auto fromEnvironment = shardFromEnvironment([](const char* name) { return std::getenv(name); }, o.shards)) shard = *fromEnvironment;
     else if (o.shards) throw InputError("", "--shards", "no shard index in the environment (JOB_COMPLETION_INDEX, SLURM_ARRAY_TASK_ID): use --shard I/N");
     std::vector<long> frames = framesOfShard(range, shard);
     if (!o.quiet) {
@@ -164,9 +171,11 @@ int runAnimate(const Arguments& args) {
     RenderOptions renderOptions;
     renderOptions.backendKind = o.backend.backend;
     Progress progress(frames.size(), o.quiet);
-    const bool withAlpha = scene.background.w < 1.0f;
+    // GIF has one bit of alpha at most: its frames are opaque.
+    const bool withAlpha = !gif && scene.background.w < 1.0f;
+    std::vector<Srgb8Image> gifFrames;
     for (long frame : frames) {
-        const std::string file = pattern.fileFor(frame);
+        const std::string file = gif ? o.output : pattern->fileFor(frame);
         if (o.skipExisting && std::filesystem::exists(file)) {
             progress.frameDone(frame, file, true);
             continue;
@@ -174,9 +183,15 @@ int runAnimate(const Arguments& args) {
         Scene posed = scene;
         if (posed.animation) posed.animation->pose(posed, static_cast<double>(frame) / o.fps);
         RenderResult result = renderScene(posed, renderOptions);
-        writeSrgb8Image(file, encodeToSrgb8(result.framebuffer.resolve(), withAlpha));
-        progress.frameDone(frame, file, false);
+        Srgb8Image image = encodeToSrgb8(result.framebuffer.resolve(), withAlpha);
+        if (gif) {
+            gifFrames.push_back(std::move(image));
+        } else {
+            writeSrgb8Image(file, image);
+        }
+        progress.frameDone(frame, gif ? "(" + o.output + ")" : file, false);
     }
+    if (gif) oiioModule("to write animated GIF files").writeSrgb8Animation(o.output, gifFrames, o.fps);
     return kExitSuccess;
 }
 

@@ -1,5 +1,7 @@
 #include <rasterpipe/oiio/oiio_image_writer.hpp>
 
+#include <cmath>
+
 #include <OpenImageIO/imageio.h>
 
 #include <rasterpipe/io/atomic_output.hpp>
@@ -21,6 +23,41 @@ void writeSrgb8ImageWithOiio(const std::filesystem::path& path, const Srgb8Image
             !out->close()) {
             throw InputError(path.string(), "", "cannot write the image: " + out->geterror());
         }
+    });
+}
+
+void writeSrgb8AnimationWithOiio(const std::filesystem::path& path, const std::vector<Srgb8Image>& frames,
+                                 double framesPerSecond) {
+    if (frames.empty()) throw InputError(path.string(), "", "no frames to write");
+    for (const Srgb8Image& frame : frames) {
+        if (frame.width != frames[0].width || frame.height != frames[0].height || frame.channels != frames[0].channels) {
+            throw InputError(path.string(), "", "every frame of an animation must have the same size");
+        }
+    }
+    writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
+        auto out = OIIO::ImageOutput::create(temporary.string());
+        if (!out) throw InputError(path.string(), "", "cannot write this image format: " + OIIO::geterror());
+        if (!out->supports("multiimage")) throw InputError(path.string(), "", "this format cannot hold several frames: use .gif");
+        OIIO::ImageSpec spec(frames[0].width, frames[0].height, frames[0].channels, OIIO::TypeDesc::UINT8);
+        spec.attribute("oiio:ColorSpace", "sRGB");
+        spec.attribute("oiio:UnassociatedAlpha", 1);
+        spec.attribute("Software", "rasterpipe");
+        // OpenImageIO's GIF writer reads the frame rate as a rational; hundredths of a frame
+        // per second keep fractional rates such as 29.97.
+        int rate[2] = {static_cast<int>(std::lround(framesPerSecond * 100)), 100};
+        spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
+        spec.attribute("oiio:LoopCount", 0);  // loop forever
+        std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
+        if (!out->open(temporary.string(), static_cast<int>(specs.size()), specs.data())) {
+            throw InputError(path.string(), "", "cannot write the animation: " + out->geterror());
+        }
+        for (std::size_t i = 0; i < frames.size(); ++i) {
+            if ((i > 0 && !out->open(temporary.string(), specs[i], OIIO::ImageOutput::AppendSubimage)) ||
+                !out->write_image(OIIO::TypeDesc::UINT8, frames[i].bytes.data())) {
+                throw InputError(path.string(), "", "cannot write frame " + std::to_string(i) + ": " + out->geterror());
+            }
+        }
+        if (!out->close()) throw InputError(path.string(), "", "cannot write the animation: " + out->geterror());
     });
 }
 

@@ -20,6 +20,11 @@ public:
         writeSrgb8ImageWithOiio(path, image);
     }
 
+    void writeSrgb8Animation(const std::filesystem::path& path, const std::vector<Srgb8Image>& frames,
+                             double framesPerSecond) const override {
+        writeSrgb8AnimationWithOiio(path, frames, framesPerSecond);
+    }
+
     DecodedImage decodeImageBytes(const unsigned char* bytes, std::size_t size) const override {
         return decodeImageBytesWithOiio(bytes, size);
     }

@@ -65,4 +65,18 @@ status=$?
 set -e
 [ $status = 2 ] || fail "--shard 4/4: exit $status"
 [ -z "$(ls "$work/bad")" ] || fail "bad input wrote $(ls "$work/bad")"
+# -o out.gif: one animated GIF with every frame, at the frame rate, through OpenImageIO
+# (oiiotool, of openimageio-tools, reads it back); its first frame is the PNG's frame 0
+# within GIF's 256-colour quantization.
+"$rasterpipe" animate "$scene" -o "$work/anim.gif" "${common[@]}"
+info=$(oiiotool --info -v "$work/anim.gif")
+echo "$info" | grep -q "13 subimages: 96x72" || fail "the GIF does not hold 13 frames of 96x72: $info"
+echo "$info" | grep -q "FramesPerSecond: 100/25" || fail "the GIF's frame rate is not 4 fps: $info"
+oiiotool "$work/anim.gif" --subimage 0 --ch R,G,B -o "$work/gif0.png"
+"$rasterpipe" compare "$work/gif0.png" "$work/one/f000.png" --fail 0.06 > /dev/null || fail "GIF frame 0 differs from the PNG frame 0"
+set +e
+"$rasterpipe" animate "$scene" -o "$work/bad/anim.gif" "${common[@]}" --shard 0/2 2> /dev/null
+status=$?
+set -e
+[ $status = 2 ] || fail "a sharded GIF: exit $status"
 echo "animate shards: all checks passed"

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <vector>
 
 #include <rasterpipe/image/framebuffer.hpp>
 
@@ -15,5 +16,12 @@ namespace rasterpipe {
 // Tags the image sRGB and "Software: rasterpipe". Throws InputError naming the file when
 // OpenImageIO does not know the format or cannot write it.
 void writeSrgb8ImageWithOiio(const std::filesystem::path& path, const Srgb8Image& image);
+
+// Frames of one size as the subimages of one file (OpenImageIO's "multiimage" formats: GIF)
+// at `framesPerSecond` (stored as a rational, GIF rounds the delay to 1/100 s), looping
+// forever. Throws InputError naming the file for a format without several images, frames of
+// different sizes, or a failed write.
+void writeSrgb8AnimationWithOiio(const std::filesystem::path& path, const std::vector<Srgb8Image>& frames,
+                                 double framesPerSecond);
 
 }  // namespace rasterpipe

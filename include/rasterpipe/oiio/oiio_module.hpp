@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <rasterpipe/compare/compare_request.hpp>
 #include <rasterpipe/image/decoded_image.hpp>
@@ -48,6 +49,11 @@ public:
     // Writes 8-bit sRGB pixels in the format the extension names (writeFileAtomically).
     // Throws InputError naming the file when the format is unknown or the write fails.
     virtual void writeSrgb8Image(const std::filesystem::path& path, const Srgb8Image& image) const = 0;
+    // Writes the frames as one animated image (GIF) at `framesPerSecond`, looping forever
+    // (writeFileAtomically). Throws InputError naming the file when the format cannot hold
+    // several frames or the write fails.
+    virtual void writeSrgb8Animation(const std::filesystem::path& path, const std::vector<Srgb8Image>& frames,
+                                     double framesPerSecond) const = 0;
 
     // Decodes PNG/JPEG/BMP/GIF/WebP bytes into channel values as stored
     // (oiio/oiio_image_decoder.hpp). Throws std::runtime_error saying why it cannot.
