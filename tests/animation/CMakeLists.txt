@@ -25,3 +25,9 @@ add_test(NAME cli.animate_shards COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/animat
 set_tests_properties(cli.animate_shards PROPERTIES LABELS cli)
 add_test(NAME cli.drift_command COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/drift_command.sh $<TARGET_FILE:rasterpipe>)
 set_tests_properties(cli.drift_command PROPERTIES LABELS cli)
+# A real single-node Slurm cluster on loopback (munged, slurmctld, slurmd started by the
+# script, in a temporary folder) runs a 4-task job array; skipped (77) only when the daemons
+# cannot run here, with the reason.
+add_test(NAME cli.slurm_array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.sh
+  $<TARGET_FILE:rasterpipe> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.slurm_array PROPERTIES LABELS "cli;slurm" SKIP_RETURN_CODE 77 TIMEOUT 420 RUN_SERIAL TRUE)
