@@ -45,6 +45,9 @@ REPR  matrix quat axis-angle expmap fixed-ORDER euler-ORDER (default: all)
 --batch  JSON lines on stdin, one JSON line out per line in:
            {"from": SPEC, "to": [REPR, ...]}
            {"op": "slerp", "a": SPEC, "b": SPEC, "t": T, "to": [...]}
+           {"op": "nlerp", "a": SPEC, "b": SPEC, "t": T, "to": [...]}
+           {"op": "lerp", "in": REPR, "a": SPEC, "b": SPEC, "t": T, "to": [...]}
+                  (REPR's canonical numbers interpolated linearly: fixed-xyz, expmap, ...)
            {"op": "compose", "a": SPEC, "b": SPEC, "to": [...]}   (b first, then a)
          bad lines give {"error": "..."}; an "id" member is copied to the output
 )";
@@ -159,11 +162,11 @@ Orientation specMember(const nlohmann::json& object, const char* name) {
 }
 
 Request batchRequest(const nlohmann::json& object) {
-    static const char* const kKnownKeys[] = {"from", "op", "a", "b", "t", "to", "id"};
+    static const char* const kKnownKeys[] = {"from", "op", "a", "b", "t", "in", "to", "id"};
     for (auto it = object.begin(); it != object.end(); ++it) {
         bool known = false;
         for (const char* name : kKnownKeys) known = known || it.key() == name;
-        if (!known) lineError("", "unknown key \"" + it.key() + "\" (expected from, op, a, b, t, to, id)");
+        if (!known) lineError("", "unknown key \"" + it.key() + "\" (expected from, op, a, b, t, in, to, id)");
     }
     Request request;
     auto to = object.find("to");
@@ -183,20 +186,21 @@ Request batchRequest(const nlohmann::json& object) {
     }
     auto op = object.find("op");
     if (op == object.end()) {
-        for (const char* name : {"a", "b", "t"})
+        for (const char* name : {"a", "b", "t", "in"})
             if (object.contains(name)) lineError("", std::string("\"") + name + "\" needs \"op\"");
         request.orientation = specMember(object, "from");
         return request;
     }
-    if (!op->is_string()) lineError("op", "expected \"slerp\" or \"compose\"");
+    if (!op->is_string()) lineError("op", "expected \"slerp\", \"nlerp\", \"lerp\" or \"compose\"");
     std::string operation = op->get<std::string>();
-    if (operation != "slerp" && operation != "compose")
-        lineError("op", "unknown operation \"" + operation + "\" (expected \"slerp\" or \"compose\")");
+    if (operation != "slerp" && operation != "nlerp" && operation != "lerp" && operation != "compose")
+        lineError("op", "unknown operation \"" + operation + "\" (expected \"slerp\", \"nlerp\", \"lerp\" or \"compose\")");
+    if (operation != "lerp" && object.contains("in")) lineError("in", "is only used with \"op\": \"lerp\"");
     if (object.contains("from")) lineError("", "\"from\" is not used with \"op\"; give \"a\" and \"b\"");
     Orientation a = specMember(object, "a");
     Orientation b = specMember(object, "b");
     if (operation == "compose") {
-        if (object.contains("t")) lineError("", "\"t\" is only used with \"op\": \"slerp\"");
+        if (object.contains("t")) lineError("", "\"t\" is only used with \"op\": \"slerp\", \"nlerp\" or \"lerp\"");
         request.orientation = compose(a, b);
         return request;
     }
@@ -205,7 +209,20 @@ Request batchRequest(const nlohmann::json& object) {
     if (!t->is_number()) lineError("t", "expected a number");
     double parameter = t->get<double>();
     if (!std::isfinite(parameter)) lineError("t", "NaN or infinite value");
-    request.orientation = slerp(a, b, parameter);
+    if (operation == "slerp") {
+        request.orientation = slerp(a, b, parameter);
+    } else if (operation == "nlerp") {
+        request.orientation = nlerp(a, b, parameter);
+    } else {
+        auto in = object.find("in");
+        if (in == object.end()) lineError("", "missing \"in\": the representation to interpolate in");
+        if (!in->is_string()) lineError("in", "expected a representation name");
+        try {
+            request.orientation = lerpInRepresentation(a, b, parameter, parseRepresentation(in->get<std::string>()));
+        } catch (const InputError& error) {
+            lineError("in", error.problem());
+        }
+    }
     return request;
 }
 

@@ -1,6 +1,8 @@
 // SPEC strings, representation names and canonical values (spec.hpp).
 #include <rasterpipe/orientation/spec.hpp>
 
+#include <rasterpipe/orientation/representation_lerp.hpp>
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -234,6 +236,26 @@ Orientation slerp(const Orientation& a, const Orientation& b, double t) {
     result.quaternion = slerp(a.quaternion, b.quaternion, t);
     result.matrix = quaternionToMatrix(result.quaternion);
     return result;
+}
+
+Orientation nlerp(const Orientation& a, const Orientation& b, double t) {
+    Orientation result;
+    result.quaternion = nlerp(a.quaternion, b.quaternion, t);
+    result.matrix = quaternionToMatrix(result.quaternion);
+    return result;
+}
+
+Orientation lerpInRepresentation(const Orientation& a, const Orientation& b, double t, const Representation& representation) {
+    switch (representation.kind) {
+        case Representation::Kind::Matrix:
+            throw InputError("", "", "a lerp of matrices is not a rotation: interpolate in another representation");
+        case Representation::Kind::Quaternion: return nlerp(a, b, t);
+        default: break;
+    }
+    std::vector<double> from = representationValues(a, representation), to = representationValues(b, representation);
+    std::vector<double> values(from.size());
+    for (std::size_t i = 0; i < from.size(); ++i) values[i] = from[i] + (to[i] - from[i]) * t;
+    return orientationFromValues(representation, values);
 }
 
 std::vector<double> representationValues(const Orientation& orientation, const Representation& representation) {

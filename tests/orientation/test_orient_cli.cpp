@@ -276,3 +276,30 @@ TEST(OrientCli, BatchNumbersHaveSeventeenDigitsAndRoundTripEveryRepresentation) 
         }
     }
 }
+
+TEST(OrientCli, BatchLerpInARepresentationAndNlerp) {
+    std::string input =
+        "{\"op\": \"lerp\", \"in\": \"fixed-xyz\", \"a\": \"fixed-xyz:0,90,0\", \"b\": \"fixed-xyz:90,0,90\", \"t\": 0.5, \"to\": [\"fixed-xyz\"]}\n"
+        "{\"op\": \"nlerp\", \"a\": \"axis-angle:0,1,0,0\", \"b\": \"axis-angle:120,0,0,1\", \"t\": 0.25, \"to\": [\"axis-angle\"]}\n"
+        "{\"op\": \"lerp\", \"in\": \"expmap\", \"a\": \"expmap:0,0,0.5\", \"b\": \"expmap:0,0,1.5\", \"t\": 0.5, \"to\": [\"expmap\"]}\n"
+        "{\"op\": \"lerp\", \"in\": \"matrix\", \"a\": \"quat:1,0,0,0\", \"b\": \"quat:0,1,0,0\", \"t\": 0.5}\n"
+        "{\"op\": \"lerp\", \"a\": \"quat:1,0,0,0\", \"b\": \"quat:0,1,0,0\", \"t\": 0.5}\n"
+        "{\"op\": \"slerp\", \"in\": \"expmap\", \"a\": \"quat:1,0,0,0\", \"b\": \"quat:0,1,0,0\", \"t\": 0.5}\n";
+    Result r = orient({"--batch"}, input);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    std::vector<std::string> out = lines(r.out);
+    ASSERT_EQ(out.size(), 6u) << r.out;
+    std::vector<nlohmann::json> j;
+    for (const std::string& line : out) j.push_back(nlohmann::json::parse(line));
+    // The notes' naive path: halfway between (0, 90, 0) and (90, 0, 90) is (45, 45, 45).
+    std::vector<double> fixed = j[0]["fixed-xyz"];
+    for (double angle : fixed) EXPECT_NEAR(angle, 45, 1e-12);
+    // nlerp of 0° → 120° about z at t = ¼: 2 atan2(¼ sin 60°, ¾ + ¼ cos 60°) = 27.7958°,
+    // less than slerp's 30°.
+    std::vector<double> aa = j[1]["axis-angle"];
+    const double pi = std::numbers::pi;
+    EXPECT_NEAR(aa[0], 2 * std::atan2(0.25 * std::sin(pi / 3), 0.75 + 0.25 * std::cos(pi / 3)) * 180 / pi, 1e-12);
+    std::vector<double> r3 = j[2]["expmap"];
+    EXPECT_NEAR(r3[2], 1.0, 1e-15);
+    for (int bad : {3, 4, 5}) EXPECT_TRUE(j[bad].contains("error")) << bad << " " << out[bad];
+}

@@ -93,6 +93,14 @@ Mat3d orientationMatrixFromValues(std::string_view representationName, const std
 Orientation compose(const Orientation& a, const Orientation& b);
 // Shortest-arc slerp from a (t = 0) to b (t = 1); t may lie outside [0, 1] (extrapolation).
 Orientation slerp(const Orientation& a, const Orientation& b, double t);
+// Quaternion lerp then normalize, on the shorter arc (representation_lerp.hpp).
+Orientation nlerp(const Orientation& a, const Orientation& b, double t);
+// The naive interpolation in `representation`: its canonical values (representationValues)
+// of a and b interpolated linearly — the three angles of fixed-ORDER / euler-ORDER, the
+// angle and the axis of axis-angle (the axis renormalized), the rotation vector of expmap;
+// quat is nlerp. Throws InputError for matrix (a lerp of matrices is not a rotation) and for
+// an axis-angle whose interpolated axis is zero.
+Orientation lerpInRepresentation(const Orientation& a, const Orientation& b, double t, const Representation& representation);
 
 // The canonical numbers of `representation` for `orientation` (rules above).
 std::vector<double> representationValues(const Orientation& orientation, const Representation& representation);
