@@ -5,6 +5,7 @@
 #include <tiny_gltf.h>
 
 #include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/math/transforms.hpp>
 
 namespace rasterpipe::gltf {
 
@@ -25,6 +26,7 @@ struct GltfAnimator::Data {
     std::vector<AnimationChannel> channels;
     std::vector<Skin> skins;
     std::vector<Instance> instances;
+    std::vector<int> lightNodes;  // per Scene::lights entry
     double endTime = 0;
 };
 
@@ -126,14 +128,24 @@ void GltfAnimator::pose(Scene& scene, double time) const {
     NodePoses poses = sampleNodes(*data_, time);
     poseInstancesWith(*data_, poses, scene.instances);
     if (cameraNode_ >= 0) scene.camera.cameraToWorld = rigidPart(worldOf(*data_, poses, cameraNode_));
+    // The loader's lights, in its order (KHR_lights_punctual: origin and −z of the node).
+    for (std::size_t i = 0; i < data_->lightNodes.size() && i < scene.lights.size(); ++i) {
+        const Mat4d& world = worldOf(*data_, poses, data_->lightNodes[i]);
+        Light& light = scene.lights[i];
+        light.position = transformPoint(world, Vec3d{0, 0, 0});
+        Vec3d direction = transformDirection(world, Vec3d{0, 0, -1});
+        if (length(direction) > 0) light.direction = normalize(direction);
+    }
 }
 
 std::shared_ptr<const GltfAnimator> buildGltfAnimator(const tinygltf::Model& model, const std::vector<MeshInstance>& instances,
                                                       const std::vector<InstanceSource>& sources,
+                                                      const std::vector<int>& lightNodes,
                                                       const std::optional<std::string>& animationSelection,
                                                       const std::string& file) {
     auto data = std::make_shared<GltfAnimator::Data>();
     data->channels = readAnimationChannels(model, animationSelection, file);
+    data->lightNodes = lightNodes;
     for (const AnimationChannel& c : data->channels) data->endTime = std::max(data->endTime, c.sampler.endTime());
 
     const std::size_t n = model.nodes.size();

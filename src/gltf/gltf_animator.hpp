@@ -7,9 +7,11 @@
 // its world TM; a node with morph targets its morphed mesh (weights: the node's, else the
 // mesh's, else 0, §3.7.2.2 — or the animated ones); a skinned node its skinned mesh in world
 // space (gltf_deformation.hpp). The scene's camera follows its node when it came from the
-// file. A node whose world TM becomes singular (scale animated to 0) draws nothing that frame.
-// Does not implement: lights that move (KHR_lights_punctual lights stay as loaded),
-// KHR_animation_pointer.
+// file, and so do KHR_lights_punctual lights (a point light's position is its node's origin,
+// a directional light shines down its node's −z). A node whose world TM becomes singular
+// (scale animated to 0) draws nothing that frame.
+// Does not implement: KHR_animation_pointer (animated colours, intensities, cameras'
+// projections).
 #pragma once
 
 #include <memory>
@@ -59,10 +61,12 @@ private:
 };
 
 // Null when the file has nothing that moves or deforms (no chosen animation, no skinned or
-// morphed instance). `instances` and `sources` are the loader's, in the same order.
+// morphed instance). `instances` and `sources` are the loader's, in the same order;
+// `lightNodes` the node of each of the loader's lights, in order.
 std::shared_ptr<const GltfAnimator> buildGltfAnimator(const tinygltf::Model& model,
                                                       const std::vector<MeshInstance>& instances,
                                                       const std::vector<InstanceSource>& sources,
+                                                      const std::vector<int>& lightNodes,
                                                       const std::optional<std::string>& animationSelection,
                                                       const std::string& file);
 

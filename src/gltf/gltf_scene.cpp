@@ -221,6 +221,7 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
     std::size_t totalVertices = 0;
     gltf::NonFiniteTally nonFinite;
     std::vector<gltf::InstanceSource> sources;  // parallel to content.instances, for the animator
+    std::vector<int> lightNodes;                // parallel to content.lights, likewise
     struct Pending {
         int node;
         Mat4d parentToWorld;
@@ -322,6 +323,7 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
                 throw InputError(file, lightPlace, "expected the index of a light");
             }
             content.lights.push_back(lightFrom(model, light->second.Get("light").Get<int>(), world, file, lightPlace));
+            lightNodes.push_back(item.node);
         }
         for (std::size_t c = node.children.size(); c-- > 0;) {
             stack.push_back({node.children[c], world, place + ".children[" + std::to_string(c) + "]", item.depth + 1});
@@ -329,7 +331,7 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
     }
     if (nonFinite.vertices > 0) content.warnings.push_back(nonFinite.warning(file));
     // Skins, morph targets and animations (gltf_animator.hpp): the instances as at time 0.
-    content.animator = gltf::buildGltfAnimator(model, content.instances, sources, animation, file);
+    content.animator = gltf::buildGltfAnimator(model, content.instances, sources, lightNodes, animation, file);
     if (content.animator) content.animator->poseInstances(content.instances, 0.0);
     return content;
 }

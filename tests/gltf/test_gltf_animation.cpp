@@ -106,4 +106,8 @@ TEST(GltfAnimation, SingularAtRestDrawnOnceScaledUp) {
     Scene later = sceneAt("pop_in.gltf", 0.75);
     EXPECT_EQ(later.instances[0].mesh->vertices.size(), 24u);
     EXPECT_NEAR(length(transformDirection(later.instances[0].modelToWorld, Vec3d{1, 0, 0})), 0.5, kTolerance);
+    // The point light rides its node: (0, 0, 2) → (2, 0, 2) over [0, 1].
+    ASSERT_EQ(later.lights.size(), 1u);
+    expectNear(later.lights[0].position, {1.5, 0, 2}, kTolerance);
+    expectNear(early.lights[0].position, {0.5, 0, 2}, kTolerance);
 }
