@@ -111,3 +111,29 @@ TEST(GltfAnimation, SingularAtRestDrawnOnceScaledUp) {
     expectNear(later.lights[0].position, {1.5, 0, 2}, kTolerance);
     expectNear(early.lights[0].position, {0.5, 0, 2}, kTolerance);
 }
+
+#include "src/gltf/gltf_deformation.hpp"
+
+TEST(GltfDeformation, MorphThenSkinWithInverseTransposeNormals) {
+    // One vertex at (1, 1, 0), normal (1, 1, 0)/√2; a target moving it by (0, 0, 2) with
+    // weight ½: (1, 1, 1). Then two joints, weights ¾ / ¼: scale(2, 1, 1) and the identity;
+    // blend M = diag(1.75, 1, 1): p = (1.75, 1, 1); n ∝ M⁻ᵀ n = (1/1.75, 1, 0), normalized.
+    // (M n would lean the other way: (1.75, 1, 0).)
+    ObjectSpaceMesh rest;
+    ObjectSpaceVertex v;
+    v.position = {1, 1, 0};
+    v.normal = Vec3d{1, 1, 0} / std::sqrt(2.0);
+    rest.vertices.push_back(v);
+    gltf::PrimitiveDeformation d;
+    d.vertexCount = 1;
+    d.positionDeltas = {{Vec3d{0, 0, 2}}};
+    d.normalDeltas = {{}};
+    d.tangentDeltas = {{}};
+    d.influencesPerVertex = 4;
+    d.joints = {0, 1, 0, 0};
+    d.weights = {0.75, 0.25, 0, 0};
+    auto mesh = gltf::deformPrimitive(rest, d, {0.5}, {scale(Vec3d{2, 1, 1}), Mat4d::identity()});
+    expectNear(mesh->vertices[0].position, {1.75, 1, 1}, 1e-15);
+    Vec3d expected = normalize(Vec3d{1 / 1.75, 1, 0});
+    expectNear(mesh->vertices[0].normal, expected, 1e-15);
+}
