@@ -13,6 +13,7 @@
 #include <rasterpipe/animation/frame_plan.hpp>
 #include <rasterpipe/image/png_output.hpp>
 #include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/io/stop_request.hpp>
 #include <rasterpipe/oiio/oiio_module.hpp>
 #include <rasterpipe/parallel/thread_limit.hpp>
 #include <rasterpipe/pipeline/render.hpp>
@@ -50,7 +51,9 @@ options:
 )" + std::string(kBackendOptionsUsage) + R"(  -q, --quiet              no progress output
 
 Progress: a bar on a terminal (stderr), one line per frame otherwise.
-exit codes: 0 every frame of the shard written, 2 bad input, 3 internal error
+SIGINT/SIGTERM: the frame in flight is finished, then the command stops with 130/143.
+exit codes: 0 every frame of the shard written, 2 bad input, 3 internal error,
+            130/143 stopped by SIGINT/SIGTERM (every frame written so far is complete)
 )";
 
 // Frames per second above this are a typo.
@@ -126,6 +129,8 @@ public:
         if (done_ == total_) std::cerr << "\n";
     }
 
+    std::size_t done() const { return done_; }
+
 private:
     std::size_t total_, done_ = 0;
     bool quiet_, terminal_;
@@ -174,7 +179,15 @@ int runAnimate(const Arguments& args) {
     // GIF has one bit of alpha at most: its frames are opaque.
     const bool withAlpha = !gif && scene.background.w < 1.0f;
     std::vector<Srgb8Image> gifFrames;
+    // Ctrl-C or SIGTERM (a scheduler pre-empting the task): finish the frame in flight, write
+    // no more, exit 128 + signal; --skip-existing resumes (io/stop_request.hpp).
+    installStopRequestHandlers();
     for (long frame : frames) {
+        if (int signal = stopRequested()) {
+            std::cerr << "\nrasterpipe animate: stopped by signal " << signal << " after " << progress.done() << " of "
+                      << frames.size() << " frames" << (gif ? " (no GIF written)" : "; --skip-existing resumes") << "\n";
+            return 128 + signal;
+        }
         const std::string file = gif ? o.output : pattern->fileFor(frame);
         if (o.skipExisting && std::filesystem::exists(file)) {
             progress.frameDone(frame, file, true);

@@ -43,7 +43,7 @@ MeshInstance lineInstance(std::string name, std::vector<Vec3d> points, bool stri
     MeshInstance instance;
     instance.name = std::move(name);
     instance.mesh = std::move(mesh);
-    instance.material.unlit = true;
+    instance.material.shading = ShadingModel::Unlit;
     instance.material.baseColorFactor = linearColour(rgb);
     return instance;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 #include <tiny_gltf.h>
 
@@ -86,6 +87,8 @@ std::vector<AnimationChannel> readAnimationChannels(const tinygltf::Model& model
             if (input.components != 1 || input.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) {
                 throw InputError(file, samplerPlace + ".input", "expected a SCALAR FLOAT accessor of key times (§3.11)");
             }
+            for (double t : input.values)
+                if (!std::isfinite(t)) throw InputError(file, samplerPlace + ".input", "a key time is not finite (NaN or infinity)");
             for (std::size_t k = 1; k < input.count; ++k) {
                 if (!(input.values[k] > input.values[k - 1])) {
                     throw InputError(file, samplerPlace + ".input", "key times must strictly increase (§3.11); key " +
@@ -116,6 +119,11 @@ std::vector<AnimationChannel> readAnimationChannels(const tinygltf::Model& model
                                                         " keys" + (perKey == 3 ? " × 3 (in-tangent, value, out-tangent)" : "") +
                                                         (channel.property == AnimatedProperty::Weights ? " × " + std::to_string(sampler.width) + " morph targets" : "") +
                                                         " need " + std::to_string(keys * perKey * sampler.width / static_cast<std::size_t>(output.components)));
+            }
+            for (std::size_t i = 0; i < output.values.size(); ++i) {
+                if (!std::isfinite(output.values[i])) {
+                    throw InputError(file, outputPlace, "value " + std::to_string(i) + " is not finite (NaN or infinity)");
+                }
             }
             sampler.values = std::move(output.values);
             channels.push_back(std::move(channel));

@@ -142,7 +142,7 @@ std::shared_ptr<const GltfAnimator> buildGltfAnimator(const tinygltf::Model& mod
                                                       const std::vector<InstanceSource>& sources,
                                                       const std::vector<int>& lightNodes,
                                                       const std::optional<std::string>& animationSelection,
-                                                      const std::string& file) {
+                                                      const std::string& file, std::vector<std::string>& warnings) {
     auto data = std::make_shared<GltfAnimator::Data>();
     data->channels = readAnimationChannels(model, animationSelection, file);
     data->lightNodes = lightNodes;
@@ -197,8 +197,17 @@ std::shared_ptr<const GltfAnimator> buildGltfAnimator(const tinygltf::Model& mod
             jointCount = data->skins[static_cast<std::size_t>(s)].joints.size();
             item.skin = s;
         }
-        if (!primitive.targets.empty() || jointCount > 0) {
-            const std::string place = "meshes[" + std::to_string(source.mesh) + "].primitives[" + std::to_string(source.primitive) + "]";
+        const std::string place = "meshes[" + std::to_string(source.mesh) + "].primitives[" + std::to_string(source.primitive) + "]";
+        // The mesh reader drops vertices with non-finite values (gltf_geometry.hpp); then the
+        // accessors' elements no longer line up with the mesh's vertices.
+        const int positions = primitive.attributes.count("POSITION") ? primitive.attributes.at("POSITION") : -1;
+        const bool verticesDropped = positions >= 0 && static_cast<std::size_t>(positions) < model.accessors.size() &&
+                                     model.accessors[static_cast<std::size_t>(positions)].count != item.rest->vertices.size();
+        if ((!primitive.targets.empty() || jointCount > 0) && verticesDropped) {
+            warnings.push_back(file + ": " + place + ": vertices with non-finite values were dropped, so its skin and morph "
+                                                     "targets cannot be applied; it is drawn undeformed at its node");
+            item.skin = -1;
+        } else if (!primitive.targets.empty() || jointCount > 0) {
             auto deformation = std::make_shared<PrimitiveDeformation>(
                 readPrimitiveDeformation(model, primitive, item.rest->vertices.size(), jointCount, file, place));
             // A skin on a primitive without JOINTS_0 leaves it rigid, at its node (§3.7.3.3

@@ -68,6 +68,6 @@ std::shared_ptr<const GltfAnimator> buildGltfAnimator(const tinygltf::Model& mod
                                                       const std::vector<InstanceSource>& sources,
                                                       const std::vector<int>& lightNodes,
                                                       const std::optional<std::string>& animationSelection,
-                                                      const std::string& file);
+                                                      const std::string& file, std::vector<std::string>& warnings);
 
 }  // namespace rasterpipe::gltf

@@ -12,9 +12,21 @@ namespace rasterpipe::gltf {
 
 namespace {
 
+// The accessor reader hands non-finite floats on (the mesh reader drops such vertices); a
+// deformation cannot drop anything, so it refuses them.
+void requireFinite(const AccessorValues& values, const std::string& file, const std::string& place) {
+    for (std::size_t i = 0; i < values.values.size(); ++i) {
+        if (!std::isfinite(values.values[i])) {
+            throw InputError(file, place, "element " + std::to_string(i / static_cast<std::size_t>(values.components)) +
+                                              " holds a non-finite value (NaN or infinity)");
+        }
+    }
+}
+
 std::vector<Vec3d> readDeltas(const tinygltf::Model& model, int accessor, std::size_t vertexCount, const std::string& file,
                               const std::string& place) {
     AccessorValues values = readAccessor(model, accessor, file, place);
+    requireFinite(values, file, place);
     if (values.components != 3) throw InputError(file, place, "expected a VEC3 accessor (§3.7.2.2)");
     if (values.count != vertexCount) {
         throw InputError(file, place, "has " + std::to_string(values.count) + " elements but POSITION has " + std::to_string(vertexCount));
@@ -44,6 +56,7 @@ Skin readSkin(const tinygltf::Model& model, int skinIndex, const std::string& fi
     if (s.inverseBindMatrices >= 0) {
         const std::string ibmPlace = place + ".inverseBindMatrices";
         AccessorValues m = readAccessor(model, s.inverseBindMatrices, file, ibmPlace);
+        requireFinite(m, file, ibmPlace);
         if (m.components != 16 || m.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) {
             throw InputError(file, ibmPlace, "expected a MAT4 FLOAT accessor (§3.7.3.1)");
         }
@@ -89,6 +102,7 @@ PrimitiveDeformation readPrimitiveDeformation(const tinygltf::Model& model, cons
         const std::string jp = place + ".attributes." + jointsName, wp = place + ".attributes." + weightsName;
         AccessorValues joints = readAccessor(model, primitive.attributes.at(jointsName), file, jp);
         AccessorValues weights = readAccessor(model, primitive.attributes.at(weightsName), file, wp);
+        requireFinite(weights, file, wp);
         if (joints.components != 4 || (joints.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
                                        joints.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)) {
             throw InputError(file, jp, "expected a VEC4 accessor of UNSIGNED_BYTE or UNSIGNED_SHORT (§3.7.3.3)");
@@ -139,6 +153,14 @@ std::shared_ptr<const ObjectSpaceMesh> deformPrimitive(const ObjectSpaceMesh& re
             for (std::size_t i = 0; i < d.vertexCount; ++i) mesh->vertices[i].position += d.positionDeltas[k][i] * w;
         if (!d.normalDeltas[k].empty())
             for (std::size_t i = 0; i < d.vertexCount; ++i) mesh->vertices[i].normal += d.normalDeltas[k][i] * w;
+        // §3.7.2.2: TANGENT displacements move xyz; w (the handedness) stays.
+        if (!d.tangentDeltas[k].empty()) {
+            for (std::size_t i = 0; i < d.vertexCount; ++i) {
+                Vec4f& t = mesh->vertices[i].tangent;
+                Vec3d moved = Vec3d{t.x, t.y, t.z} + d.tangentDeltas[k][i] * w;
+                t = {static_cast<float>(moved.x), static_cast<float>(moved.y), static_cast<float>(moved.z), t.w};
+            }
+        }
     }
     if (!d.isSkinned() || jointMatrices.empty()) return mesh;
     for (std::size_t i = 0; i < d.vertexCount; ++i) {
@@ -160,6 +182,13 @@ std::shared_ptr<const ObjectSpaceMesh> deformPrimitive(const ObjectSpaceMesh& re
             Vec3d n = normalMatrix(blend) * v.normal;
             double len = length(n);
             v.normal = len > 0 ? n / len : Vec3d{0, 0, 0};
+        }
+        // A tangent lies in the surface: it moves with the surface (M, not M⁻ᵀ).
+        if (v.tangent.x != 0 || v.tangent.y != 0 || v.tangent.z != 0) {
+            Vec3d t = linear * Vec3d{v.tangent.x, v.tangent.y, v.tangent.z};
+            double len = length(t);
+            if (len > 0) t = t / len;
+            v.tangent = {static_cast<float>(t.x), static_cast<float>(t.y), static_cast<float>(t.z), v.tangent.w};
         }
     }
     return mesh;

@@ -11,12 +11,12 @@
 //  * deformPrimitive: morph first, then skin (§3.7.2.2, §3.7.3.3):
 //        p = p₀ + Σₖ wₖ ΔPₖ,   n = n₀ + Σₖ wₖ ΔNₖ,
 //        M = Σᵢ weightᵢ · jointMatrix[jointᵢ],  jointMatrix[j] = world(joint j) · IBMⱼ,
-//        p' = M p,  n' = normalize((M₃ₓ₃)⁻ᵀ n).
+//        p' = M p,  n' = normalize((M₃ₓ₃)⁻ᵀ n),  t' = normalize(M₃ₓ₃ t) (tangent xyz, w kept).
 //    The skinned result is in world space: the skinned mesh node's own transform is ignored
 //    (§3.7.3.3: "the transform of the skinned mesh node MUST be ignored").
-// Tangent displacements are read and checked, but rasterpipe's meshes carry no tangents
-// (nothing shades with them yet), so they move nothing. Does not implement: renormalizing
-// weights that do not sum to 1 (they are used as given).
+// TANGENT displacements move the tangent's xyz, its w (handedness) stays. Non-finite values
+// in any of these accessors are an InputError (a deformation cannot drop a vertex).
+// Does not implement: renormalizing weights that do not sum to 1 (they are used as given).
 #pragma once
 
 #include <cstdint>

@@ -19,7 +19,6 @@ namespace {
 const char* const kReadAttributes[] = {"POSITION", "NORMAL", "TANGENT", "COLOR_0", "TEXCOORD_0", "TEXCOORD_1"};
 
 std::string whyIgnored(const std::string& name) {
-    if (name.rfind("JOINTS_", 0) == 0 || name.rfind("WEIGHTS_", 0) == 0) return "skinning is not implemented";
     if (name.rfind("TEXCOORD_", 0) == 0) return "only TEXCOORD_0 and TEXCOORD_1 are read";
     if (name.rfind("COLOR_", 0) == 0) return "only COLOR_0 is read";
     if (!name.empty() && name[0] == '_') return "an application-specific attribute (glTF 2.0 §3.7.2.1)";
@@ -108,6 +107,8 @@ std::shared_ptr<ObjectSpaceMesh> readPrimitive(const tinygltf::Model& model, con
     }
     for (const auto& attribute : primitive.attributes) {
         if (std::find(std::begin(kReadAttributes), std::end(kReadAttributes), attribute.first) != std::end(kReadAttributes)) continue;
+        // Read by gltf_deformation.hpp when a skin uses the primitive.
+        if (attribute.first.rfind("JOINTS_", 0) == 0 || attribute.first.rfind("WEIGHTS_", 0) == 0) continue;
         warnings.push_back(file + ": " + place + ".attributes." + attribute.first + ": ignored (" + whyIgnored(attribute.first) + ")");
     }
     auto mesh = std::make_shared<ObjectSpaceMesh>();

@@ -331,7 +331,7 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
     }
     if (nonFinite.vertices > 0) content.warnings.push_back(nonFinite.warning(file));
     // Skins, morph targets and animations (gltf_animator.hpp): the instances as at time 0.
-    content.animator = gltf::buildGltfAnimator(model, content.instances, sources, lightNodes, animation, file);
+    content.animator = gltf::buildGltfAnimator(model, content.instances, sources, lightNodes, animation, file, content.warnings);
     if (content.animator) content.animator->poseInstances(content.instances, 0.0);
     return content;
 }

@@ -79,4 +79,24 @@ set +e
 status=$?
 set -e
 [ $status = 2 ] || fail "a sharded GIF: exit $status"
+# SIGTERM (a scheduler pre-empting the task): the frame in flight is finished, nothing more is
+# written, exit 143, no temporary file is left, and every frame on disk is complete.
+mkdir "$work/stop"
+fly=$root/scenes/animation/flythrough.json
+"$rasterpipe" animate "$fly" -o "$work/stop/%04d.png" --fps 60 --width 64 --height 36 --samples 1 -q &
+pid=$!
+for _ in $(seq 200); do [ -e "$work/stop/0002.png" ] && break; sleep 0.05; done
+kill -TERM $pid
+set +e
+wait $pid
+status=$?
+set -e
+[ $status = 143 ] || fail "SIGTERM: exit $status, expected 143"
+written=$(ls "$work/stop" | wc -l)
+[ "$written" -ge 3 ] && [ "$written" -lt 301 ] || fail "SIGTERM: $written frames written"
+[ -z "$(ls -A "$work/stop" | grep -v '^[0-9]*\.png$' || true)" ] || fail "SIGTERM left $(ls -A "$work/stop" | grep -v '^[0-9]*\.png$')"
+last=$(ls "$work/stop" | tail -1)
+mkdir "$work/again"
+"$rasterpipe" animate "$fly" -o "$work/again/%04d.png" --fps 60 --width 64 --height 36 --samples 1 -q --frames "$((10#${last%.png})):$((10#${last%.png}))"
+cmp -s "$work/stop/$last" "$work/again/$last" || fail "the last frame before SIGTERM ($last) is not complete"
 echo "animate shards: all checks passed"
