@@ -108,7 +108,7 @@ endif()
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_FOUND)
   file(GLOB gltf_valid_scenes ${PROJECT_SOURCE_DIR}/scenes/*.json ${PROJECT_SOURCE_DIR}/scenes/json/*.json ${PROJECT_SOURCE_DIR}/scenes/gltf/*.json
-    ${PROJECT_SOURCE_DIR}/scenes/tests/*.json)
+    ${PROJECT_SOURCE_DIR}/scenes/tests/*.json ${PROJECT_SOURCE_DIR}/scenes/animation/*.json)
   file(GLOB gltf_invalid_scenes ${CMAKE_CURRENT_SOURCE_DIR}/invalid_scenes/*.json)
   add_test(NAME gltf.scene_schema.valid
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check-scene-schema
