@@ -12,6 +12,7 @@
 
 #include <rasterpipe/animation/frame_plan.hpp>
 #include <rasterpipe/image/png_output.hpp>
+#include <rasterpipe/image/tone_mapping.hpp>
 #include <rasterpipe/io/input_error.hpp>
 #include <rasterpipe/io/stop_request.hpp>
 #include <rasterpipe/oiio/oiio_module.hpp>
@@ -22,6 +23,8 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "scene_warnings.hpp"
+#include "shading_arguments.hpp"
 
 namespace rasterpipe::cli {
 
@@ -48,7 +51,10 @@ options:
   --skip-existing          leave frames whose file already exists (resume a pre-empted run)
   --width W, --height H, --samples N, --scene N, --camera N|NAME   as for render
   --animation N|NAME|all   as for render
-)" + std::string(kBackendOptionsUsage) + R"(  -q, --quiet              no progress output
+)" + std::string(kShadingOptionsUsage) + std::string(kBackendOptionsUsage) + std::string(kInputOptionsUsage) +
+                                  R"(  -q, --quiet              no progress output
+
+Frame f is exactly what 'rasterpipe render --time f/fps' writes with the same options.
 
 Progress: a bar on a terminal (stderr), one line per frame otherwise.
 SIGINT/SIGTERM: the frame in flight is finished, then the command stops with 130/143.
@@ -62,6 +68,7 @@ constexpr double kMaxFps = 1000;
 struct AnimateOptions {
     SceneArguments scene;
     BackendOptions backend;
+    ShadingArguments shading;
     std::string output;
     double fps = 24;
     std::optional<FrameRange> frames;
@@ -96,7 +103,8 @@ AnimateOptions parseAnimateArguments(const Arguments& args) {
             o.quiet = true;
         } else if (word == "--time") {
             throw InputError("", word, "animate renders many times: use --frames, --duration and --fps");
-        } else if (parseBackendOption(word, cursor, o.backend) || cursor.takeSceneArgument(word, o.scene)) {
+        } else if (parseBackendOption(word, cursor, o.backend) || parseShadingOption(word, cursor, o.shading) ||
+                   cursor.takeSceneArgument(word, o.scene)) {
         } else {
             throw InputError("", word, "unknown option (see 'rasterpipe animate --help')");
         }
@@ -156,8 +164,10 @@ int runAnimate(const Arguments& args) {
     std::filesystem::path directory = std::filesystem::path(gif ? o.output : pattern->fileFor(0)).parent_path();
     if (!directory.empty() && !std::filesystem::is_directory(directory)) throw InputError(o.output, "", "the output directory does not exist");
 
+    MemoryBudget budget = makeMemoryBudget(o.scene.maxMemory);
+    o.scene.gltf.input.memory = &budget;
     Scene scene = loadSceneFile(o.scene.path, o.scene.gltf, o.scene.size, o.scene.animation);
-    for (const std::string& warning : scene.warnings) std::cerr << "rasterpipe animate: warning: " << warning << "\n";
+    printSceneWarnings("animate", scene);
     const double end = scene.animation ? scene.animation->endTime() : 0.0;
     FrameRange range = o.frames ? *o.frames : o.duration ? frameRangeForDuration(*o.duration, o.fps) : defaultFrameRange(end, o.fps);
     Shard shard;
@@ -175,6 +185,8 @@ int runAnimate(const Arguments& args) {
     ThreadLimit threadLimit(o.backend.threads);
     RenderOptions renderOptions;
     renderOptions.backendKind = o.backend.backend;
+    renderOptions.memory = &budget;
+    applyShadingArguments(o.shading, scene, renderOptions);
     Progress progress(frames.size(), o.quiet);
     // GIF has one bit of alpha at most: its frames are opaque.
     const bool withAlpha = !gif && scene.background.w < 1.0f;
@@ -196,7 +208,10 @@ int runAnimate(const Arguments& args) {
         Scene posed = scene;
         if (posed.animation) posed.animation->pose(posed, static_cast<double>(frame) / o.fps);
         RenderResult result = renderScene(posed, renderOptions);
-        Srgb8Image image = encodeToSrgb8(result.framebuffer.resolve(), withAlpha);
+        if (frame == frames.front()) printRenderWarnings("animate", posed, result.counts);
+        LinearImage resolved = result.framebuffer.resolve();
+        toneMapImage(resolved, o.shading.toneMapping, o.shading.exposureEv);
+        Srgb8Image image = encodeToSrgb8(resolved, withAlpha);
         if (gif) {
             gifFrames.push_back(std::move(image));
         } else {

@@ -17,6 +17,10 @@ mkdir "$work/one"
 count=$(ls "$work/one" | wc -l)
 [ "$count" = 13 ] || fail "expected frames 0..12 (3 s at 4 fps), got $count files"
 
+# Frame f is what `render --time f/fps` writes (here frame 5 at 4 fps: 1.25 s).
+"$rasterpipe" render "$scene" -o "$work/render5.png" --time 1.25 --width 96 --height 72 -q
+cmp -s "$work/render5.png" "$work/one/f005.png" || fail "animate's frame 5 differs from render --time 1.25"
+
 check_same() {  # DIR: every frame equals the single-process one
   [ "$(ls "$1" | wc -l)" = "$count" ] || fail "$1 has $(ls "$1" | wc -l) frames, expected $count"
   for f in "$work"/one/*.png; do cmp -s "$f" "$1/$(basename "$f")" || fail "$1/$(basename "$f") differs"; done
