@@ -138,7 +138,12 @@ same overflow-equals-the-scene-without-the-triangle overflow overflow-clean
 
 # --- Limits, checked before allocating -----------------------------------------------------
 # Under an address-space limit of 1 GiB an allocation of the gigabytes these files claim
-# would fail (std::bad_alloc, exit 3): exit 2 says the limit was checked first.
+# would fail (std::bad_alloc, exit 3): exit 2 says the limit was checked first. Not under
+# AddressSanitizer (bootstrap test's second build), which reserves terabytes of address space
+# for its shadow memory and cannot start under such a limit; the release build runs them.
+if ldd "$rasterpipe" 2>/dev/null | grep -q libasan; then
+  echo "skip address-space-limit cases: this rasterpipe is built with AddressSanitizer"
+else
 prefix="prlimit --as=1073741824"
 refused huge-accessor "huge_accessor.gltf: meshes[0].primitives[0].attributes.POSITION: accessors[5]" "reading 60000000 elements of 3 values needs 1.34 GiB" "--max-memory" -- render "$s/huge_accessor.gltf"
 refused huge-buffer "huge_buffer.gltf: buffers[1].byteLength: the buffer needs 7.45 GiB" "--max-memory" -- render "$s/huge_buffer.gltf"
@@ -150,6 +155,7 @@ $prefix "$rasterpipe" render "$s/huge_accessor.gltf" -o "$work/out/huge-unchecke
 rc=$?
 if [ $rc -eq 3 ] && grep -qF "out of memory" "$work/stderr"; then pass "huge-accessor-unchecked-fails-to-allocate"; else fail "huge-accessor-unchecked: rc=$rc $(cat "$work/stderr")"; fi
 prefix=""
+fi
 refused huge-image-default-limit "rendering 16384 × 16384 pixels × 4 samples" "more than the memory limit" -- render "$source_dir/scenes/showcase.json" --width 16384 --height 16384 --max-memory 16G
 refused deep-nesting "deep_nesting.gltf: arrays and objects nest 100001 deep, more than the limit of 64" -- render "$s/deep_nesting.gltf"
 refused max-memory-low "rendering 800 × 450 pixels × 4 samples" "more than the memory limit of 1.00 MiB" -- render "$source_dir/scenes/showcase.json" --max-memory 1M
