@@ -26,7 +26,8 @@ TEST(DataUri, ParsesMediaTypeAndSize) {
                                                            {"Zm9v", "foo"}, {"Zm9vYg==", "foob"}, {"Zm9vYmE=", "fooba"},
                                                            {"Zm9vYmFy", "foobar"}, {"Zm9vYg", "foob"}};
     for (auto [encoded, plain] : vectors) {
-        DataUri uri = parseDataUri(std::string("data:Application/Octet-Stream;base64,") + encoded, "f", "p");
+        const std::string text = std::string("data:Application/Octet-Stream;base64,") + encoded;  // payload views it
+        DataUri uri = parseDataUri(text, "f", "p");
         EXPECT_EQ(uri.mediaType, "application/octet-stream");
         EXPECT_EQ(uri.decodedSize, std::string(plain).size()) << encoded;
         std::vector<unsigned char> bytes = decodeBase64(uri.payload);
