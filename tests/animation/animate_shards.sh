@@ -74,8 +74,8 @@ set -e
 # within GIF's 256-colour quantization.
 "$rasterpipe" animate "$scene" -o "$work/anim.gif" "${common[@]}"
 info=$(oiiotool --info -v "$work/anim.gif")
-echo "$info" | grep -q "13 subimages: 96x72" || fail "the GIF does not hold 13 frames of 96x72: $info"
-echo "$info" | grep -q "FramesPerSecond: 100/25" || fail "the GIF's frame rate is not 4 fps: $info"
+grep -q "13 subimages: 96x72" <<< "$info" || fail "the GIF does not hold 13 frames of 96x72: $info"
+grep -q "FramesPerSecond: 100/25" <<< "$info" || fail "the GIF's frame rate is not 4 fps: $info"
 oiiotool "$work/anim.gif" --subimage 0 --ch R,G,B -o "$work/gif0.png"
 "$rasterpipe" compare "$work/gif0.png" "$work/one/f000.png" --fail 0.06 > /dev/null || fail "GIF frame 0 differs from the PNG frame 0"
 set +e
