@@ -14,6 +14,21 @@ namespace HWY_NAMESPACE {
 
 namespace hn = hwy::HWY_NAMESPACE;
 
+// barycentricAt and interpolateDepth on edge values v0, v1 (exact integers), operation for
+// operation, clamped as std::clamp(z, 0, 1) does (z < 0 → 0, else 1 < z → 1, else z; keeps −0,
+// unlike max), rounded to float: the one definition both kernels use.
+template <class D, class V>
+HWY_INLINE auto depthFromEdges(D d, V v0, V v1, const BlockTriangle& t) {
+    const auto zero = hn::Zero(d), one = hn::Set(d, 1.0), inverseArea = hn::Set(d, t.inverseArea);
+    const auto l0 = hn::Mul(v0, inverseArea), l1 = hn::Mul(v1, inverseArea);
+    const auto l2 = hn::Sub(hn::Sub(one, l0), l1);
+    auto z = hn::Add(hn::Add(hn::Mul(l0, hn::Set(d, t.depth[0])), hn::Mul(l1, hn::Set(d, t.depth[1]))),
+                     hn::Mul(l2, hn::Set(d, t.depth[2])));
+    z = hn::IfThenElse(hn::Lt(z, zero), zero, z);
+    z = hn::IfThenElse(hn::Lt(one, z), one, z);
+    return hn::DemoteTo(hn::Rebind<float, D>(), z);
+}
+
 void RasterizeBlock(const BlockTriangle& t, const BlockQuery& q, BlockFragments& out) {
     const hn::ScalableTag<double> d;
     const hn::Rebind<float, decltype(d)> df;  // as many floats as doubles: the depths
@@ -25,9 +40,7 @@ void RasterizeBlock(const BlockTriangle& t, const BlockQuery& q, BlockFragments&
     double atOrigin[3];
     for (int i = 0; i < 3; ++i) atOrigin[i] = static_cast<double>(t.setup->edges[static_cast<std::size_t>(i)].evaluate(origin));
 
-    const auto zero = hn::Zero(d), one = hn::Set(d, 1.0);
-    const auto inverseArea = hn::Set(d, t.inverseArea);
-    const auto depth0 = hn::Set(d, t.depth[0]), depth1 = hn::Set(d, t.depth[1]), depth2 = hn::Set(d, t.depth[2]);
+    const auto zero = hn::Zero(d);
     std::uint64_t covered = 0, passed = 0;
     alignas(64) float edgeRow[kBlockSize];  // a partial row's stored depths (never read past the image)
 
@@ -58,14 +71,7 @@ void RasterizeBlock(const BlockTriangle& t, const BlockQuery& q, BlockFragments&
                 coveredBits = 0;
                 hn::StoreMaskBits(d, inside, &coveredBits);
             }
-            // barycentricAt and interpolateDepth, operation for operation.
-            const auto l0 = hn::Mul(v0, inverseArea), l1 = hn::Mul(v1, inverseArea);
-            const auto l2 = hn::Sub(hn::Sub(one, l0), l1);
-            auto z = hn::Add(hn::Add(hn::Mul(l0, depth0), hn::Mul(l1, depth1)), hn::Mul(l2, depth2));
-            // std::clamp(z, 0, 1): z < 0 → 0, else 1 < z → 1, else z (keeps −0, unlike max).
-            z = hn::IfThenElse(hn::Lt(z, zero), zero, z);
-            z = hn::IfThenElse(hn::Lt(one, z), one, z);
-            const auto zf = hn::DemoteTo(df, z);
+            const auto zf = depthFromEdges(d, v0, v1, t);
             float* depthOut = &out.depth[r * kBlockSize + c0];
             hn::StoreU(zf, df, depthOut);
             std::uint8_t passedBits = coveredBits;
@@ -110,9 +116,6 @@ std::uint64_t TestAndWriteCoveredRect(const BlockTriangle& t, const CoveredRect&
     const FixedPoint2 origin = samplePosition(rect.x0, rect.y0, 0, 0);
     double atOrigin[2];
     for (int i = 0; i < 2; ++i) atOrigin[i] = static_cast<double>(t.setup->edges[static_cast<std::size_t>(i)].evaluate(origin));
-    const auto zero = hn::Zero(d), one = hn::Set(d, 1.0);
-    const auto inverseArea = hn::Set(d, t.inverseArea);
-    const auto depth0 = hn::Set(d, t.depth[0]), depth1 = hn::Set(d, t.depth[1]), depth2 = hn::Set(d, t.depth[2]);
     const auto stepX0 = hn::Set(d, t.stepX[0]), stepX1 = hn::Set(d, t.stepX[1]);
     const auto winner = hn::Set(du, rect.winner);
     const int width = rect.x1 - rect.x0 + 1;
@@ -127,13 +130,8 @@ std::uint64_t TestAndWriteCoveredRect(const BlockTriangle& t, const CoveredRect&
         for (; c0 < width; c0 += lanes) {
             // As RasterizeBlock, without the edge tests (every pixel is inside).
             const auto column = hn::Iota(d, static_cast<double>(c0));
-            const auto l0 = hn::Mul(hn::Add(rowEdge0, hn::Mul(column, stepX0)), inverseArea);
-            const auto l1 = hn::Mul(hn::Add(rowEdge1, hn::Mul(column, stepX1)), inverseArea);
-            const auto l2 = hn::Sub(hn::Sub(one, l0), l1);
-            auto z = hn::Add(hn::Add(hn::Mul(l0, depth0), hn::Mul(l1, depth1)), hn::Mul(l2, depth2));
-            z = hn::IfThenElse(hn::Lt(z, zero), zero, z);
-            z = hn::IfThenElse(hn::Lt(one, z), one, z);
-            const auto zf = hn::DemoteTo(df, z);
+            const auto zf = depthFromEdges(d, hn::Add(rowEdge0, hn::Mul(column, stepX0)),
+                                           hn::Add(rowEdge1, hn::Mul(column, stepX1)), t);
             if (c0 + lanes <= width) {
                 const auto pass = hn::Lt(zf, hn::LoadU(df, row + c0));
                 hn::BlendedStore(zf, pass, df, row + c0);
