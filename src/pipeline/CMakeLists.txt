@@ -10,6 +10,9 @@ add_library(rasterpipe_pipeline STATIC
   primitive_assembly.cpp
   back_face_cull.cpp
   render.cpp
+  triangle_stages.cpp
+  fused_front_end.cpp
+  front_end_choice.cpp
   render_memory.cpp
   frame_lighting.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/sample_pattern.cpp

@@ -10,8 +10,7 @@ ClipSpaceMesh projectEyeToClip(const EyeSpaceMesh& mesh, const Mat4d& eyeToClip)
     out.vertices.resize(mesh.vertices.size());
     parallelForRange(mesh.vertices.size(), kVerticesPerTask, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
-            const EyeSpaceVertex& e = mesh.vertices[i];
-            out.vertices[i] = {eyeToClip * Vec4d(e.position, 1.0), e.varyings};
+            out.vertices[i] = projectVertexToClip(mesh.vertices[i], eyeToClip);
         }
     });
     return out;

@@ -4,12 +4,14 @@
 
 namespace rasterpipe {
 
-ScreenVertex mapNdcVertexToScreen(const NdcVertex& vertex, const Viewport& viewport) {
+Mat4d screenTransform(const Viewport& viewport) {
     // viewport() is exact in binary floating point for these coefficients (w/2, h/2, 1/2),
     // so this is the TM of the notes applied literally.
-    Mat4d toScreen = rasterpipe::viewport(static_cast<double>(viewport.width), static_cast<double>(viewport.height));
-    Vec3d s = transformPoint(toScreen, vertex.ndc);
-    return {{s.x, s.y}, s.z, vertex.inverseW, vertex.varyings};
+    return rasterpipe::viewport(static_cast<double>(viewport.width), static_cast<double>(viewport.height));
+}
+
+ScreenVertex mapNdcVertexToScreen(const NdcVertex& vertex, const Viewport& viewport) {
+    return mapNdcVertexToScreen(vertex, screenTransform(viewport));
 }
 
 ScreenPolygon mapNdcToScreen(const NdcPolygon& polygon, const Viewport& viewport) {

@@ -10,10 +10,7 @@ NdcPolygon divideByW(const ClippedPolygon& polygon) {
     for (int i = 0; i < polygon.count; ++i) {
         const ClipSpaceVertex& v = polygon.vertices[i].vertex;
         assert(v.position.w > 0 && "the near clip plane removes w <= 0");
-        double inverseW = 1.0 / v.position.w;
-        out.vertices[i].ndc = v.position.xyz() * inverseW;
-        out.vertices[i].inverseW = inverseW;
-        out.vertices[i].varyings = v.varyings;
+        out.vertices[i] = divideVertexByW(v);
     }
     return out;
 }

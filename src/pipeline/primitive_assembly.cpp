@@ -25,9 +25,14 @@ int triangulatePolygon(const ScreenPolygon& polygon, std::array<ScreenTriangle, 
 }
 
 Vec3f eyeSpaceFaceNormal(const ClipSpaceTriangle& triangle, bool mirrored) {
-    Vec3f p0 = triangle.vertices[0].varyings.eyePosition();
-    Vec3f p1 = triangle.vertices[1].varyings.eyePosition();
-    Vec3f p2 = triangle.vertices[2].varyings.eyePosition();
+    return eyeSpaceFaceNormal(triangle.vertices[0].varyings, triangle.vertices[1].varyings, triangle.vertices[2].varyings,
+                              mirrored);
+}
+
+Vec3f eyeSpaceFaceNormal(const Varyings& v0, const Varyings& v1, const Varyings& v2, bool mirrored) {
+    Vec3f p0 = v0.eyePosition();
+    Vec3f p1 = v1.eyePosition();
+    Vec3f p2 = v2.eyePosition();
     Vec3f n = normalize(cross(p1 - p0, p2 - p0));
     return mirrored ? -n : n;
 }

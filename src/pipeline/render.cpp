@@ -21,6 +21,9 @@
 #include <rasterpipe/parallel/parallel_for.hpp>
 
 #include "frame_lighting.hpp"
+#include "front_end_choice.hpp"
+#include "fused_front_end.hpp"
+#include "triangle_stages.hpp"
 #include "shaders-cpu/lambert_shader.hpp"
 #include "shaders-cpu/pbr_shader.hpp"
 #include "shaders-cpu/unlit_shader.hpp"
@@ -39,104 +42,26 @@ ClipSpaceMesh vertexStages(const MeshInstance& instance, const Mat4d& worldToEye
     return clip;
 }
 
-// Stages 4–6 and culling for triangle i of a mesh: its screen pieces go to `out`.
-// The fan pieces of one triangle, kept from triangle to triangle by the loop that runs the
-// stages: 2 KB of screen vertices, which made and cleared per triangle cost more than the
-// stages' arithmetic. (The stages' own outputs stay return values, so that a breakpoint on a
-// stage and `finish` show what it produced: docs/debugging.md.)
-struct TriangleStagesScratch {
-    std::array<ScreenTriangle, kMaxPolygonTriangles> pieces;
-};
-
-void triangleStagesOf(std::size_t i, const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Viewport& viewport,
-                      bool doubleSided, std::vector<ScreenTriangle>& out, PipelineCounts& counts,
-                      PipelineObserver* observer, TriangleStagesScratch& scratch) {
-    ++counts.trianglesSubmitted;
-    ClipSpaceTriangle triangle = assembleClipSpaceTriangle(clip, mesh.indices, i);
-    if (!isFiniteVertex(triangle.vertices[0]) || !isFiniteVertex(triangle.vertices[1]) || !isFiniteVertex(triangle.vertices[2])) {
-        ++counts.primitivesNonFinite;  // finite_guard.hpp: never clipped, never rasterized
-        return;
-    }
-    ClippedPolygon clipped = clipToFrustum(triangle);
-    if (observer) observer->onTriangleClipped(static_cast<std::uint32_t>(i), triangle, clipped);
-    if (clipped.triviallyRejected) ++counts.trianglesTriviallyRejected;
-    if (clipped.triviallyAccepted) ++counts.trianglesTriviallyAccepted;
-    if (clipped.planesCut) ++counts.trianglesClipped;
-    if (clipped.count == 0) {
-        if (!clipped.triviallyRejected) ++counts.trianglesClippedAway;
-        return;
-    }
-    NdcPolygon ndc = divideByW(clipped);
-    ScreenPolygon screen = mapNdcToScreen(ndc, viewport);
-    for (int k = 0; k < screen.count; ++k) {
-        if (!isFiniteScreenVertex(screen.vertices[static_cast<std::size_t>(k)])) {
-            ++counts.primitivesNonFinite;
-            return;
-        }
-    }
-    if (observer) observer->onTriangleProjected(static_cast<std::uint32_t>(i), ndc, screen);
-    std::array<ScreenTriangle, kMaxPolygonTriangles>& pieces = scratch.pieces;
-    int n = triangulatePolygon(screen, pieces);
-    counts.fanPieces += static_cast<std::uint64_t>(n);
-    Vec3f faceNormal = eyeSpaceFaceNormal(triangle, clip.mirrored);
-    for (int k = 0; k < n; ++k) {
-        ScreenTriangle& t = pieces[static_cast<std::size_t>(k)];
-        t.mirrored = clip.mirrored;
-        t.faceNormal = faceNormal;
-        t.primitiveIndex = static_cast<std::uint32_t>(i);
-        Facing facing = classifyFacing(t);
-        t.frontFacing = facing == Facing::Front;
-        bool culled = cullBackFace(facing, doubleSided);
-        if (observer) observer->onScreenTriangle(k, t, facing, culled);
-        if (culled) {
-            ++(facing == Facing::Degenerate ? counts.piecesDegenerate : counts.piecesBackFacing);
-            continue;
-        }
-        out.push_back(t);
-    }
-}
-
-// Triangles per task of the parallel front end.
-constexpr std::size_t kTrianglesPerTask = 2048;
-
-// One task's output, kept from instance to instance so that its vector keeps its capacity.
-struct TriangleStagesPiece {
-    std::vector<ScreenTriangle> triangles;
-    PipelineCounts counts;
-};
-
-// Stages 4–6 and culling for the triangles of one instance: one after the other for an
-// observer, which must see them in order; otherwise in parallel pieces, gathered in order.
+// Stages 4–6 and culling for the triangles of one instance, through the named stages: one
+// after the other for an observer, which must see them in order; otherwise in parallel
+// pieces, gathered in order.
 void triangleStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Viewport& viewport,
                     bool doubleSided, std::vector<ScreenTriangle>& out, PipelineCounts& counts,
                     PipelineObserver* observer, std::vector<TriangleStagesPiece>& pieces) {
+    auto perTriangle = [&](std::size_t i, std::vector<ScreenTriangle>& pieceOut, PipelineCounts& pieceCounts,
+                           TriangleStagesScratch& scratch) {
+        ++pieceCounts.trianglesSubmitted;
+        ClipSpaceTriangle triangle = assembleClipSpaceTriangle(clip, mesh.indices, i);
+        runTriangleStages(static_cast<std::uint32_t>(i), triangle, clip.mirrored, viewport, doubleSided, pieceOut,
+                          pieceCounts, observer, scratch);
+    };
     const std::size_t triangleCount = mesh.indices.size() / 3;
-    if (observer || triangleCount <= kTrianglesPerTask) {
+    if (observer) {
         auto scratch = std::make_unique<TriangleStagesScratch>();
-        for (std::size_t i = 0; i < triangleCount; ++i)
-            triangleStagesOf(i, mesh, clip, viewport, doubleSided, out, counts, observer, *scratch);
+        for (std::size_t i = 0; i < triangleCount; ++i) perTriangle(i, out, counts, *scratch);
         return;
     }
-    const std::size_t pieceCount = (triangleCount + kTrianglesPerTask - 1) / kTrianglesPerTask;
-    if (pieces.size() < pieceCount) pieces.resize(pieceCount);
-    parallelForRange(pieceCount, 1, [&](std::size_t begin, std::size_t end) {
-        auto scratch = std::make_unique<TriangleStagesScratch>();
-        for (std::size_t p = begin; p < end; ++p) {
-            TriangleStagesPiece& piece = pieces[p];
-            piece.triangles.clear();
-            piece.counts = {};
-            const std::size_t last = std::min(triangleCount, (p + 1) * kTrianglesPerTask);
-            for (std::size_t i = p * kTrianglesPerTask; i < last; ++i)
-                triangleStagesOf(i, mesh, clip, viewport, doubleSided, piece.triangles, piece.counts, nullptr, *scratch);
-        }
-    });
-    std::size_t total = out.size();
-    for (std::size_t p = 0; p < pieceCount; ++p) total += pieces[p].triangles.size();
-    out.reserve(total);
-    for (std::size_t p = 0; p < pieceCount; ++p) {
-        out.insert(out.end(), pieces[p].triangles.begin(), pieces[p].triangles.end());
-        counts.addFrontEnd(pieces[p].counts);
-    }
+    runTrianglesInPieces(triangleCount, pieces, out, counts, perTriangle);
 }
 
 void lineStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Viewport& viewport,
@@ -276,6 +201,10 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
     std::deque<LambertShader> lambertShaders;
     std::deque<MetallicRoughnessShader> metallicRoughnessShaders;
     const bool asFrame = !observer && options.hideSurfaces;
+    const bool stepwise = runsStepwiseFrontEnd(options);
+    FusedFrontEnd fused;
+    const WorldToEyeTransform toEye(worldToEye);
+    const Mat4d toScreen = screenTransform(viewport);
     if (asFrame) backend->beginFrame(result.framebuffer);
     for (const MeshInstance* instance : order) {
         const Material& material = instance->material;
@@ -294,10 +223,22 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
             state.depthWrite = false;
         }
         if (observer) observer->onInstanceBegin(static_cast<std::size_t>(instance - scene.instances.data()), *instance);
+        const ObjectSpaceMesh& mesh = *instance->mesh;
         auto stageStart = StageClock::now();
+        if (!stepwise && mesh.topology == Topology::Triangles) {
+            fused.transformVertices(mesh, ObjectToWorldTransform(instance->modelToWorld, options.precision), toEye,
+                                    eyeToClip, toScreen);
+            if (options.measureTimes) result.times.vertexMs += millisecondsSince(stageStart);
+            triangles.clear();
+            stageStart = StageClock::now();
+            fused.assembleTriangles(mesh, viewport, material.doubleSided, triangles, result.counts);
+            if (options.measureTimes) result.times.clipMs += millisecondsSince(stageStart);
+            result.counts.screenTrianglesDrawn += triangles.size();
+            result.counts.raster += backend->drawTriangles(triangles, state, result.framebuffer);
+            continue;  // no observer here: it would have asked for the stepwise front end
+        }
         ClipSpaceMesh clip = vertexStages(*instance, worldToEye, eyeToClip, options.precision, observer);
         if (options.measureTimes) result.times.vertexMs += millisecondsSince(stageStart);
-        const ObjectSpaceMesh& mesh = *instance->mesh;
         switch (mesh.topology) {
             case Topology::Triangles:
                 triangles.clear();

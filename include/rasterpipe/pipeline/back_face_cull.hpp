@@ -14,6 +14,9 @@ namespace rasterpipe {
 enum class Facing { Front, Back, Degenerate };
 
 Facing classifyFacing(const ScreenTriangle& triangle);
+// The same from the three screen positions alone (the fused front end classifies before it
+// builds the screen triangle).
+Facing classifyFacing(Vec2d p0, Vec2d p1, Vec2d p2, bool mirrored);
 
 // True when a triangle of this facing must not be drawn: degenerate, or back-facing and
 // not double-sided.

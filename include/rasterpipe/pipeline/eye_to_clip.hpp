@@ -27,6 +27,11 @@ struct ClipSpaceMesh {
 
 ClipSpaceMesh projectEyeToClip(const EyeSpaceMesh& mesh, const Mat4d& eyeToClip);
 
+// Stage 3 for one vertex: shared by projectEyeToClip and the fused front end.
+inline ClipSpaceVertex projectVertexToClip(const EyeSpaceVertex& e, const Mat4d& eyeToClip) {
+    return {eyeToClip * Vec4d(e.position, 1.0), e.varyings};
+}
+
 // The six planes of the OpenGL clip volume −w ≤ x, y, z ≤ w, in the order of their outcode
 // bits. Each plane is a linear function d(P) that is ≥ 0 inside.
 enum FrustumPlane : int {

@@ -33,4 +33,12 @@ ScreenPolygon mapNdcToScreen(const NdcPolygon& polygon, const Viewport& viewport
 
 ScreenVertex mapNdcVertexToScreen(const NdcVertex& vertex, const Viewport& viewport);
 
+// The viewport TM of `viewport`, and stage 6 for one vertex with it: mapNdcVertexToScreen is
+// this with the TM made per call; the fused front end makes it once per frame.
+Mat4d screenTransform(const Viewport& viewport);
+inline ScreenVertex mapNdcVertexToScreen(const NdcVertex& vertex, const Mat4d& toScreen) {
+    const Vec3d s = transformPoint(toScreen, vertex.ndc);
+    return {{s.x, s.y}, s.z, vertex.inverseW, vertex.varyings};
+}
+
 }  // namespace rasterpipe

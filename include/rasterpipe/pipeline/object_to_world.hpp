@@ -38,4 +38,37 @@ struct WorldSpaceMesh {
 WorldSpaceMesh transformObjectToWorld(const ObjectSpaceMesh& mesh, const Mat4d& modelToWorld,
                                       Precision precision = Precision::Double);
 
+// What stage 1 derives from the model TM once per mesh, and the stage's arithmetic for one
+// vertex: transformObjectToWorld runs it over the mesh, and so does the fused front end
+// (src/pipeline/fused_front_end.hpp), so that both compute the same bits.
+struct ObjectToWorldTransform {
+    Mat4d modelToWorld;
+    Mat3d normals;     // the inverse transpose of the upper 3×3 (normals stay perpendicular)
+    Mat3d directions;  // the upper 3×3 (tangents lie in the surface)
+    bool mirrored = false;
+    float handedness = 1;  // −1 when mirrored: glTF's bitangent sign follows the winding
+    Precision precision = Precision::Double;
+
+    ObjectToWorldTransform(const Mat4d& modelToWorldTM, Precision vertexPrecision)
+        : modelToWorld(modelToWorldTM),
+          normals(normalMatrix(modelToWorldTM)),
+          directions(modelToWorldTM.upperLeft3x3()),
+          mirrored(modelToWorldTM.upperLeft3x3().determinant() < 0),
+          handedness(mirrored ? -1.0f : 1.0f),
+          precision(vertexPrecision) {}
+};
+
+inline WorldSpaceVertex transformVertexToWorld(const ObjectSpaceVertex& v, const ObjectToWorldTransform& t) {
+    WorldSpaceVertex w;
+    w.position = transformPoint(t.modelToWorld, v.position);
+    if (t.precision == Precision::Float) w.position = Vec3d(Vec3f(w.position));
+    w.normal = t.normals * v.normal;
+    w.color = v.color;
+    w.texcoord = v.texcoord;
+    w.texcoord1 = v.texcoord1;
+    Vec3f tangent = Vec3f(t.directions * Vec3d(v.tangent.xyz()));
+    w.tangent = {tangent.x, tangent.y, tangent.z, v.tangent.w * t.handedness};
+    return w;
+}
+
 }  // namespace rasterpipe

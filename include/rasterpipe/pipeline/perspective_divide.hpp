@@ -26,4 +26,10 @@ struct NdcPolygon {
 
 NdcPolygon divideByW(const ClippedPolygon& polygon);
 
+// Stage 5 for one vertex (w > 0): shared by divideByW and the fused front end.
+inline NdcVertex divideVertexByW(const ClipSpaceVertex& v) {
+    const double inverseW = 1.0 / v.position.w;
+    return {v.position.xyz() * inverseW, inverseW, v.varyings};
+}
+
 }  // namespace rasterpipe

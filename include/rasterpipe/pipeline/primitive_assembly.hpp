@@ -35,5 +35,7 @@ int triangulatePolygon(const ScreenPolygon& polygon, std::array<ScreenTriangle, 
 // The geometric normal of an eye-space triangle (v1 − v0) × (v2 − v0), unit length, flipped
 // for a mirrored mesh so that it always points out of the counter-clockwise front face.
 Vec3f eyeSpaceFaceNormal(const ClipSpaceTriangle& triangle, bool mirrored);
+// The same from the three vertices' varyings (their eye positions).
+Vec3f eyeSpaceFaceNormal(const Varyings& v0, const Varyings& v1, const Varyings& v2, bool mirrored);
 
 }  // namespace rasterpipe

@@ -32,6 +32,15 @@ class MemoryBudget;      // io/memory_budget.hpp
 // studio environment); None: no light at all (emission and unlit materials only).
 enum class LightSelection { File, Default, None };
 
+// Which front end runs stages 1–6 (src/pipeline/front_end_choice.hpp): both give the same
+// screen triangles, bit for bit; the stepwise one calls every named stage for every vertex and
+// triangle, so that a debugger's breakpoints on them stop where docs/debugging.md says.
+enum class FrontEnd {
+    Automatic,  // stepwise under a debugger or with an observer, fused otherwise
+    Stepwise,
+    Fused,      // per-vertex stages fused; only triangles that need clipping meet clipToFrustum
+};
+
 struct RenderOptions {
     Precision precision = Precision::Double;
     RasterBackend* backend = nullptr;  // when null, a back end of `backendKind` made for this frame
@@ -40,6 +49,7 @@ struct RenderOptions {
     // the visible fragments of opaque draws. The picture is the same either way.
     bool hideSurfaces = true;
     PipelineObserver* observer = nullptr;  // told what every stage produced (the debugger); none when null
+    FrontEnd frontEnd = FrontEnd::Automatic;  // an observer always gets the stepwise one
     TextureLodRule textureLod = kDefaultTextureLodRule;  // texture level of detail (scene/texture.hpp)
     bool measureTimes = false;  // time the stages (FrontEndTimes, RasterTimes); a little slower
     // When set, the render is refused (InputError) before anything is allocated unless what it
