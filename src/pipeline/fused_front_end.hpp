@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <rasterpipe/image/huge_page_allocator.hpp>
 #include <rasterpipe/pipeline/ndc_to_screen.hpp>
 #include <rasterpipe/pipeline/object_to_world.hpp>
 #include <rasterpipe/pipeline/render.hpp>
@@ -61,8 +62,11 @@ public:
 
     // Stages 4–6 and culling for every triangle of `mesh`, whose vertices transformVertices
     // has just transformed: screen triangles to `out` in triangle order, counts to `counts`.
+    // Two passes over the triangles: their fates and counts, then the drawn ones written
+    // straight into `out` (no per-task lists to gather: for a one-shot render of a large mesh,
+    // first touching those pages cost more than the stages, docs/performance.md).
     void assembleTriangles(const ObjectSpaceMesh& mesh, const Viewport& viewport, bool doubleSided,
-                           std::vector<ScreenTriangle>& out, PipelineCounts& counts);
+                           ScreenTriangleList& out, PipelineCounts& counts);
 
 private:
     void reserveVertices(std::size_t count);
@@ -73,7 +77,15 @@ private:
     std::size_t capacity_ = 0;
     std::size_t count_ = 0;
     bool mirrored_ = false;
-    std::vector<TriangleStagesPiece> pieces_;
+    // One task's share of assembleTriangles (kTrianglesPerTask triangles).
+    struct FusedPiece {
+        std::vector<ScreenTriangle> staged;  // pieces of its triangles that met the named stages
+        PipelineCounts counts;
+        std::size_t drawn = 0;   // trivially accepted triangles drawn
+        std::size_t offset = 0;  // where its first triangle goes in `out`
+    };
+    std::vector<FusedPiece> pieces_;
+    std::vector<std::uint8_t, HugePageAllocator<std::uint8_t>> fates_;  // per triangle, TriangleFate
 };
 
 }  // namespace rasterpipe

@@ -46,7 +46,7 @@ ClipSpaceMesh vertexStages(const MeshInstance& instance, const Mat4d& worldToEye
 // after the other for an observer, which must see them in order; otherwise in parallel
 // pieces, gathered in order.
 void triangleStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, const Viewport& viewport,
-                    bool doubleSided, std::vector<ScreenTriangle>& out, PipelineCounts& counts,
+                    bool doubleSided, ScreenTriangleList& out, PipelineCounts& counts,
                     PipelineObserver* observer, std::vector<TriangleStagesPiece>& pieces) {
     auto perTriangle = [&](std::size_t i, std::vector<ScreenTriangle>& pieceOut, PipelineCounts& pieceCounts,
                            TriangleStagesScratch& scratch) {
@@ -58,7 +58,9 @@ void triangleStages(const ObjectSpaceMesh& mesh, const ClipSpaceMesh& clip, cons
     const std::size_t triangleCount = mesh.indices.size() / 3;
     if (observer) {
         auto scratch = std::make_unique<TriangleStagesScratch>();
-        for (std::size_t i = 0; i < triangleCount; ++i) perTriangle(i, out, counts, *scratch);
+        std::vector<ScreenTriangle> inOrder;
+        for (std::size_t i = 0; i < triangleCount; ++i) perTriangle(i, inOrder, counts, *scratch);
+        out.insert(out.end(), inOrder.begin(), inOrder.end());
         return;
     }
     runTrianglesInPieces(triangleCount, pieces, out, counts, perTriangle);
@@ -190,7 +192,7 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
 
     PipelineObserver* observer = options.observer;
     if (observer) observer->onFrameBegin(scene, worldToEye, eyeToClip, viewport);
-    std::vector<ScreenTriangle> triangles;
+    ScreenTriangleList triangles;
     std::vector<TriangleStagesPiece> pieces;
     std::vector<ScreenLine> lines;
     std::vector<ScreenVertex> points;

@@ -14,6 +14,7 @@
 #include <memory>
 #include <vector>
 
+#include <rasterpipe/image/huge_page_allocator.hpp>
 #include <rasterpipe/parallel/parallel_for.hpp>
 #include <rasterpipe/pipeline/ndc_to_screen.hpp>
 #include <rasterpipe/pipeline/pipeline_observer.hpp>
@@ -36,6 +37,10 @@ void runTriangleStages(std::uint32_t primitiveIndex, const ClipSpaceTriangle& tr
                        const Viewport& viewport, bool doubleSided, std::vector<ScreenTriangle>& out,
                        PipelineCounts& counts, PipelineObserver* observer, TriangleStagesScratch& scratch);
 
+// The screen triangles of a draw: huge pages (image/huge_page_allocator.hpp), kept for the next
+// frame, because a large mesh's draw is tens of megabytes, first touched once per render.
+using ScreenTriangleList = std::vector<ScreenTriangle, HugePageAllocator<ScreenTriangle>>;
+
 // Triangles per task of the parallel front end.
 inline constexpr std::size_t kTrianglesPerTask = 2048;
 
@@ -50,10 +55,13 @@ struct TriangleStagesPiece {
 // order (so the draw order, and with it the picture, does not depend on the threads).
 template <class PerTriangle>
 void runTrianglesInPieces(std::size_t triangleCount, std::vector<TriangleStagesPiece>& pieces,
-                          std::vector<ScreenTriangle>& out, PipelineCounts& counts, PerTriangle&& perTriangle) {
+                          ScreenTriangleList& out, PipelineCounts& counts, PerTriangle&& perTriangle) {
     if (triangleCount <= kTrianglesPerTask) {
         auto scratch = std::make_unique<TriangleStagesScratch>();
-        for (std::size_t i = 0; i < triangleCount; ++i) perTriangle(i, out, counts, *scratch);
+        if (pieces.empty()) pieces.resize(1);
+        pieces[0].triangles.clear();
+        for (std::size_t i = 0; i < triangleCount; ++i) perTriangle(i, pieces[0].triangles, counts, *scratch);
+        out.insert(out.end(), pieces[0].triangles.begin(), pieces[0].triangles.end());
         return;
     }
     const std::size_t pieceCount = (triangleCount + kTrianglesPerTask - 1) / kTrianglesPerTask;

@@ -280,12 +280,14 @@ private:
                                 const TileGrid& grid, Framebuffer& target, RasterStatistics& stats) const;
 
     // Reused from call to call: no allocation per triangle once they have grown.
-    std::vector<TriangleSetup> setups_;
+    // Huge pages (image/huge_page_allocator.hpp): a large draw's setups are tens of megabytes,
+    // which a one-shot render would otherwise first touch 4 KiB page by page.
+    std::vector<TriangleSetup, HugePageAllocator<TriangleSetup>> setups_;
     std::vector<std::vector<std::uint32_t>> bins_;  // [slice · tiles + tile]: indices into the chunk
     std::vector<RasterStatistics> tileStatistics_;
     // The frame's held-back draws (hidden-surface removal), in submission order.
     bool inFrame_ = false;
-    std::vector<ScreenTriangle> heldTriangles_;
+    std::vector<ScreenTriangle, HugePageAllocator<ScreenTriangle>> heldTriangles_;
     std::vector<std::uint32_t> heldDrawOf_;  // per held triangle: its index in heldDraws_
     std::vector<HeldBackDraw> heldDraws_;
 };
