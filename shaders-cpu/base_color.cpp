@@ -2,34 +2,66 @@
 
 namespace rasterpipe {
 
+namespace {
+
+// The binding's texture coordinate and its derivatives through KHR_texture_transform.
+void transformedTexcoords(const TextureBinding& binding, Vec2f& uv, Vec2f& duvdx, Vec2f& duvdy) {
+    uv = applyTextureTransform(binding.transform, uv, true);
+    duvdx = applyTextureTransform(binding.transform, duvdx, false);
+    duvdy = applyTextureTransform(binding.transform, duvdy, false);
+}
+
+// factor × COLOR_0 × texture: materialBaseColor for one fragment and for a batch's lanes.
+Vec4f baseColorOf(const Material& material, Vec4f vertex, Vec2f uv, Vec2f dx, Vec2f dy, TextureLodRule lod) {
+    Vec4f c = material.baseColorFactor;
+    c = Vec4f{c.x * vertex.x, c.y * vertex.y, c.z * vertex.z, c.w * vertex.w};
+    if (material.baseColorTexture) {
+        transformedTexcoords(material.baseColorTexture, uv, dx, dy);
+        Vec4f t = sampleTexture(material.baseColorTexture, uv, dx, dy, lod);
+        c = Vec4f{c.x * t.x, c.y * t.y, c.z * t.z, c.w * t.w};
+    }
+    return c;
+}
+
+}  // namespace
+
 void bindingTexcoords(const TextureBinding& binding, const FragmentInput& input, Vec2f& uv, Vec2f& duvdx,
                       Vec2f& duvdy) {
     bool second = binding.texcoordSet == 1;
     uv = second ? input.varyings.texcoord1() : input.varyings.texcoord();
     duvdx = second ? input.texcoord1Dx : input.texcoordDx;
     duvdy = second ? input.texcoord1Dy : input.texcoordDy;
-    uv = applyTextureTransform(binding.transform, uv, true);
-    duvdx = applyTextureTransform(binding.transform, duvdx, false);
-    duvdy = applyTextureTransform(binding.transform, duvdy, false);
+    transformedTexcoords(binding, uv, duvdx, duvdy);
 }
 
 Vec4f materialBaseColor(const Material& material, const FragmentInput& input) {
-    Vec4f c = material.baseColorFactor;
-    Vec4f vertex = input.varyings.color();
-    c = Vec4f{c.x * vertex.x, c.y * vertex.y, c.z * vertex.z, c.w * vertex.w};
-    if (material.baseColorTexture) {
-        Vec2f uv, dx, dy;
-        bindingTexcoords(material.baseColorTexture, input, uv, dx, dy);
-        Vec4f t = sampleTexture(material.baseColorTexture, uv, dx, dy, input.textureLod);
-        c = Vec4f{c.x * t.x, c.y * t.y, c.z * t.z, c.w * t.w};
-    }
-    return c;
+    const bool second = material.baseColorTexture.texcoordSet == 1;
+    return baseColorOf(material, input.varyings.color(), second ? input.varyings.texcoord1() : input.varyings.texcoord(),
+                       second ? input.texcoord1Dx : input.texcoordDx, second ? input.texcoord1Dy : input.texcoordDy,
+                       input.textureLod);
 }
 
 void materialBaseColors(const Material& material, const FragmentBatch& batch, FragmentBatchOutput& out) {
     if (material.baseColorTexture) {
-        for (int lane = 0; lane < batch.laneCount(); ++lane)
-            if (batch.isLive(lane)) out.setColor(lane, materialBaseColor(material, batch.laneInput(lane)));
+        // Straight from the batch's arrays, not through laneInput's copy of every slot.
+        const bool second = material.baseColorTexture.texcoordSet == 1;
+        const float* u = batch.varyings[second ? kVaryingTexcoord1U : kVaryingTexcoordU];
+        const float* v = batch.varyings[second ? kVaryingTexcoord1V : kVaryingTexcoordV];
+        const auto& d = batch.texcoordDerivatives;
+        const float* dudx = d[second ? kTexcoord1DuDx : kTexcoord0DuDx];
+        const float* dvdx = d[second ? kTexcoord1DvDx : kTexcoord0DvDx];
+        const float* dudy = d[second ? kTexcoord1DuDy : kTexcoord0DuDy];
+        const float* dvdy = d[second ? kTexcoord1DvDy : kTexcoord0DvDy];
+        const float* red = batch.varyings[kVaryingColorR];
+        const float* green = batch.varyings[kVaryingColorG];
+        const float* blue = batch.varyings[kVaryingColorB];
+        const float* alpha = batch.varyings[kVaryingColorA];
+        for (int lane = 0; lane < batch.laneCount(); ++lane) {
+            if (!batch.isLive(lane)) continue;
+            const Vec4f vertex{red[lane], green[lane], blue[lane], alpha[lane]};
+            out.setColor(lane, baseColorOf(material, vertex, {u[lane], v[lane]}, {dudx[lane], dvdx[lane]},
+                                           {dudy[lane], dvdy[lane]}, batch.textureLod));
+        }
         return;
     }
     const Vec4f factor = material.baseColorFactor;

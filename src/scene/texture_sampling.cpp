@@ -21,8 +21,19 @@ int wrapTexel(int i, int size, TextureWrap wrap) {
             return m < size ? m : period - 1 - m;
         }
         case TextureWrap::Repeat:
-        default: return ((i % size) + size) % size;
+        default:
+            // For a power-of-two size, the mask is the same non-negative remainder without a
+            // division (two's complement); most textures are powers of two.
+            if ((size & (size - 1)) == 0) return i & (size - 1);
+            return ((i % size) + size) % size;
     }
+}
+
+// The wrapped texel coordinate after `wrapped` (which is wrapTexel(i)): wrapTexel(i + 1),
+// without a second division for Repeat.
+int nextWrappedTexel(int i, int wrapped, int size, TextureWrap wrap) {
+    if (wrap == TextureWrap::Repeat) return wrapped + 1 == size ? 0 : wrapped + 1;
+    return wrapTexel(i + 1, size, wrap);
 }
 
 // ⌊c⌋ as an int for any double c. Texel coordinates beyond ±2^30 (no texture is that large,
@@ -37,12 +48,15 @@ int floorToTexelIndex(double c) {
 
 // The bilinear weight uc − ⌊uc⌋: in [0, 1) already, unless floorToTexelIndex clamped or
 // zeroed the index; then it is kept in [0, 1] (0 for NaN) so that the sample stays a mix of
-// texels. fmax and fmin return the number when the other argument is NaN.
-float filterWeight(double fraction) { return std::fmin(std::fmax(static_cast<float>(fraction), 0.0f), 1.0f); }
+// texels. Written as comparisons, which compile inline, rather than std::fmin/std::fmax (a
+// library call each here): the same value for every input, NaN included, up to the sign of
+// a zero weight, which cannot change a sum of non-negative texels times weights.
+float filterWeight(double fraction) {
+    const float f = static_cast<float>(fraction);
+    return f > 0.0f ? (f < 1.0f ? f : 1.0f) : 0.0f;
+}
 
-const Vec4f& texel(const TextureLevel& level, int i, int j, const TextureSampler& sampler) {
-    int x = wrapTexel(i, level.width, sampler.wrapS);
-    int y = wrapTexel(j, level.height, sampler.wrapT);
+const Vec4f& texelAt(const TextureLevel& level, int x, int y) {
     return level.texels[static_cast<std::size_t>(y) * level.width + x];
 }
 
@@ -51,13 +65,18 @@ Vec4f sampleLevel(const TextureLevel& level, Vec2f uv, bool linear, const Textur
     double u = static_cast<double>(uv.x) * level.width;
     double v = static_cast<double>(uv.y) * level.height;
     if (!linear) {
-        return texel(level, floorToTexelIndex(u), floorToTexelIndex(v), sampler);
+        return texelAt(level, wrapTexel(floorToTexelIndex(u), level.width, sampler.wrapS),
+                       wrapTexel(floorToTexelIndex(v), level.height, sampler.wrapT));
     }
     double uc = u - 0.5, vc = v - 0.5;
     int i0 = floorToTexelIndex(uc), j0 = floorToTexelIndex(vc);
     float a = filterWeight(uc - i0), b = filterWeight(vc - j0);
-    Vec4f t00 = texel(level, i0, j0, sampler), t10 = texel(level, i0 + 1, j0, sampler);
-    Vec4f t01 = texel(level, i0, j0 + 1, sampler), t11 = texel(level, i0 + 1, j0 + 1, sampler);
+    const int x0 = wrapTexel(i0, level.width, sampler.wrapS), x1 = nextWrappedTexel(i0, x0, level.width, sampler.wrapS);
+    const int y0 = wrapTexel(j0, level.height, sampler.wrapT), y1 = nextWrappedTexel(j0, y0, level.height, sampler.wrapT);
+    const Vec4f& t00 = texelAt(level, x0, y0);
+    const Vec4f& t10 = texelAt(level, x1, y0);
+    const Vec4f& t01 = texelAt(level, x0, y1);
+    const Vec4f& t11 = texelAt(level, x1, y1);
     return (t00 * (1 - a) + t10 * a) * (1 - b) + (t01 * (1 - a) + t11 * a) * b;
 }
 
