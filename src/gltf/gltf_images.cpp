@@ -5,6 +5,7 @@
 
 #include <tiny_gltf.h>
 
+#include <rasterpipe/image/srgb_tables.hpp>
 #include <rasterpipe/image/png_reader.hpp>
 #include <rasterpipe/io/input_error.hpp>
 #include <rasterpipe/image/srgb.hpp>
@@ -68,7 +69,7 @@ TextureLevel textureLevelFrom(const DecodedImage& image, bool srgb) {
     level.width = image.width;
     level.height = image.height;
     level.texels.resize(static_cast<std::size_t>(image.width) * image.height);
-    auto decode = [srgb](float v) { return srgb ? static_cast<float>(decodeSrgb(v)) : v; };
+    auto decode = [srgb](float v) { return srgb ? decodeSrgbTexel(v) : v; };  // = float(decodeSrgb(v))
     const int channels = image.channels;
     for (std::size_t i = 0; i < level.texels.size(); ++i) {
         const float* p = &image.values[i * channels];

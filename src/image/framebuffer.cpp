@@ -1,4 +1,5 @@
 #include <rasterpipe/image/framebuffer.hpp>
+#include <rasterpipe/image/srgb_tables.hpp>
 
 #include <algorithm>
 #include <cstring>
@@ -73,9 +74,9 @@ Srgb8Image encodeToSrgb8(const LinearImage& image, bool withAlpha) {
         for (std::size_t i = begin; i < end; ++i) {
             const Vec4f& p = image.pixels[i];
             std::uint8_t* bytes = &out.bytes[i * channels];
-            bytes[0] = quantizeUnorm8(encodeSrgb(p.x));
-            bytes[1] = quantizeUnorm8(encodeSrgb(p.y));
-            bytes[2] = quantizeUnorm8(encodeSrgb(p.z));
+            bytes[0] = encodeSrgb8(p.x);  // = quantizeUnorm8(encodeSrgb(p.x)), by table
+            bytes[1] = encodeSrgb8(p.y);
+            bytes[2] = encodeSrgb8(p.z);
             if (withAlpha) bytes[3] = quantizeUnorm8(p.w);
         }
     });
