@@ -35,6 +35,8 @@ foreach(property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTOR
 endforeach()
 find_package(PNG REQUIRED)
 find_package(TinyGLTF REQUIRED)
+# CLI11 (libcli11-dev, header-only): the command line of src/cli and bench/llvmpipe_bench.
+find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)

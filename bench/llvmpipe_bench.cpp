@@ -13,6 +13,7 @@
 // core count. llvmpipe's calling thread sets up and bins triangles besides those threads.
 // Does not implement: lit materials (drawn unlit, as the benchmark scenes are), reading back a
 // multisampled frame.
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -35,7 +36,6 @@
 namespace {
 
 using namespace rasterpipe;
-using cli::ArgumentCursor;
 
 constexpr const char* kUsage = R"(usage: llvmpipe_bench SCENE [options]
 
@@ -67,32 +67,42 @@ struct Options {
     gl_reference::ColorFormat format = gl_reference::ColorFormat::Rgba8;
 };
 
+// The options, declared with the CLI's shared helpers (src/cli/arguments.hpp) so that the
+// scene's words read and fail the same way as rasterpipe bench's.
+void defineOptions(CLI::App& app, Options& o) {
+    app.allow_extras();
+    cli::addBenchOptions(app, o.bench);
+    cli::addThreadsOption(app, "llvmpipe's rasterizer threads (LP_NUM_THREADS; default: one per core)",
+                          [&o](int threads) { o.threads = threads; });
+    cli::addValueOption(app, "--color-format", "rgba8|srgb8|float", "the colour buffer",
+                        [&o](const std::string& option, const std::string& text) {
+                            if (text == "srgb8") o.format = gl_reference::ColorFormat::Srgb8;
+                            else if (text == "rgba8") o.format = gl_reference::ColorFormat::Rgba8;
+                            else if (text == "float") o.format = gl_reference::ColorFormat::Float;
+                            else throw InputError("", option, "expected srgb8, rgba8 or float, got '" + text + "'");
+                        });
+    cli::addValueOption(app, "-o,--output", "FILE.png", "write the last frame (single-sampled only)", o.outputPath);
+}
+
 Options parseArguments(const std::vector<std::string>& args) {
     Options o;
-    ArgumentCursor cursor(args);
-    while (!cursor.done()) {
-        std::string word = cursor.next();
-        if (cli::takeBenchArgument(cursor, word, o.bench)) continue;
-        if (word == "--threads") {
-            o.threads = ArgumentCursor::parseThreadCount(word, cursor.valueFor(word));
-        } else if (word == "--color-format") {
-            std::string text = cursor.valueFor(word);
-            if (text == "srgb8") o.format = gl_reference::ColorFormat::Srgb8;
-            else if (text == "rgba8") o.format = gl_reference::ColorFormat::Rgba8;
-            else if (text == "float") o.format = gl_reference::ColorFormat::Float;
-            else throw InputError("", word, "expected srgb8, rgba8 or float, got '" + text + "'");
-        } else if (word == "-o" || word == "--output") {
-            o.outputPath = cursor.valueFor(word);
-        } else {
-            throw InputError("", word, "unknown option (see 'llvmpipe_bench --help')");
-        }
+    CLI::App app("llvmpipe_bench", "llvmpipe_bench");
+    defineOptions(app, o);
+    std::vector<std::string> reversed(args.rbegin(), args.rend());
+    try {
+        app.parse(std::move(reversed));
+    } catch (const CLI::ParseError& error) {
+        throw InputError("", "", std::string(error.what()) + " (see 'llvmpipe_bench --help')");
+    }
+    for (const std::string& word : app.remaining()) {
+        throw InputError("", word, word[0] == '-' ? "unknown option (see 'llvmpipe_bench --help')" : "unexpected argument");
     }
     if (o.bench.scene.path.empty()) throw InputError("", "", "no scene given (see 'llvmpipe_bench --help')");
     return o;
 }
 
 int run(const std::vector<std::string>& args) {
-    if (cli::wantsHelp(args)) {
+    if (std::find(args.begin(), args.end(), "--help") != args.end() || std::find(args.begin(), args.end(), "-h") != args.end()) {
         std::cout << kUsage;
         return 0;
     }

@@ -37,5 +37,5 @@ rasterpipe_add_fuzz_target(gltf LIBS rasterpipe_scene rasterpipe_gltf rasterpipe
 rasterpipe_add_fuzz_target(geometry LIBS rasterpipe_pipeline)
 rasterpipe_add_fuzz_target(orient_batch
   SOURCES ${PROJECT_SOURCE_DIR}/src/cli/command_orient.cpp
-  LIBS rasterpipe_orientation rasterpipe_io nlohmann_json::nlohmann_json)
+  LIBS rasterpipe_orientation rasterpipe_io nlohmann_json::nlohmann_json rasterpipe_cli_support)
 rasterpipe_add_fuzz_target(compare LIBS rasterpipe_compare)

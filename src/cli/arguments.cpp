@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <system_error>
 
 #include <rasterpipe/io/input_error.hpp>
@@ -12,61 +13,182 @@
 
 namespace rasterpipe::cli {
 
-bool wantsHelp(const std::vector<std::string>& words) {
-    for (const std::string& w : words)
-        if (w == "--help" || w == "-h") return true;
-    return false;
+CLI::Option* addValueOption(CLI::App& command, const std::string& names, const std::string& valueName,
+                            const std::string& description,
+                            std::function<void(const std::string& option, const std::string& text)> take) {
+    // The option's own long name for messages, known only once it exists.
+    auto name = std::make_shared<std::string>();
+    CLI::Option* option = command.add_option(
+        names,
+        [name, take = std::move(take)](const CLI::results_t& words) {
+            take(*name, words.empty() ? std::string() : words.back());
+            return true;
+        },
+        description);
+    *name = option->get_name();
+    // trigger_on_parse: the callback runs for every occurrence, in command-line order.
+    option->type_name(valueName)->expected(1)->trigger_on_parse();
+    return option;
 }
 
-const std::string& ArgumentCursor::valueFor(const std::string& option) {
-    if (done()) throw InputError("", option, "expects a value");
-    return next();
+CLI::Option* addValueOption(CLI::App& command, const std::string& names, const std::string& valueName,
+                            const std::string& description, std::string& target) {
+    return addValueOption(command, names, valueName, description,
+                          [&target](const std::string&, const std::string& text) { target = text; });
 }
 
-bool ArgumentCursor::takeInputArgument(const std::string& word, InputPolicy& input, std::optional<std::uint64_t>& maxMemory) {
-    if (word == "--allow-outside") {
-        const std::string& path = valueFor(word);
-        std::error_code error;
-        if (path.empty() || !std::filesystem::exists(path, error)) throw InputError("", word, "no such file or folder: '" + path + "'");
-        input.confinement.allowOutside.emplace_back(path);
-    } else if (word == "--max-memory") {
-        maxMemory = parseByteSize(word, valueFor(word));
-    } else {
-        return false;
+CLI::Option* addValueOption(CLI::App& command, const std::string& names, const std::string& valueName,
+                            const std::string& description, std::optional<std::string>& target) {
+    return addValueOption(command, names, valueName, description,
+                          [&target](const std::string&, const std::string& text) { target = text; });
+}
+
+CLI::Option* addFlag(CLI::App& command, const std::string& names, const std::string& description, bool& target) {
+    return command.add_flag_function(names, [&target](std::int64_t) { target = true; }, description);
+}
+
+CLI::Option* addScenePositional(CLI::App& command, std::string& path) {
+    return addValueOption(command, "SCENE", "",
+                          "a JSON scene (.json, docs/scene-format.md) or a glTF 2.0 file (.gltf, .glb)", path);
+}
+
+void rejectExtraWords(const CLI::App& command, const std::string& commandName, const std::string& what) {
+    for (const std::string& word : command.remaining()) {
+        if (word.size() > 1 && word[0] == '-' && !(word[1] >= '0' && word[1] <= '9')) {
+            throw InputError("", word, "unknown option (see 'rasterpipe " + commandName + " --help')");
+        }
+        throw InputError("", word, "unexpected argument: " + what);
     }
-    return true;
+}
+
+void addImageSizeOptions(CLI::App& command, ImageSizeOverride& size) {
+    const std::string dimension = "1.." + std::to_string(kMaxImageDimension);
+    addValueOption(command, "--width", "W",
+                   "image width in pixels (" + dimension + "); giving only one of --width and --height\n"
+                   "keeps the scene's aspect ratio",
+                   [&size](const std::string& option, const std::string& text) { size.width = parseImageDimension(option, text); })
+        ->group(kSceneGroup);
+    addValueOption(command, "--height", "H", "image height in pixels (" + dimension + ")",
+                   [&size](const std::string& option, const std::string& text) { size.height = parseImageDimension(option, text); })
+        ->group(kSceneGroup);
+    addValueOption(command, "--samples", "N", "samples per pixel: 1 (no anti-aliasing), 2, 4, 8 or 16",
+                   [&size](const std::string& option, const std::string& text) {
+                       size.samples = parsePositiveInt(option, text);
+                       if (!isSupportedSampleCount(*size.samples)) throw InputError("", option, "must be 1, 2, 4, 8 or 16");
+                   })
+        ->group(kSceneGroup);
+}
+
+void addGltfChoiceOptions(CLI::App& command, GltfLoadOptions& gltf) {
+    addValueOption(command, "--scene", "N", "glTF: use scene N instead of the default scene",
+                   [&gltf](const std::string& option, const std::string& text) {
+                       gltf.sceneIndex = text == "0" ? 0 : parsePositiveInt(option, text);
+                   })
+        ->group(kSceneGroup);
+    addValueOption(command, "--camera", "N|NAME", "glTF: use camera N (index) or NAME instead of the first one", gltf.camera)
+        ->group(kSceneGroup);
+}
+
+void addAnimationOptions(CLI::App& command, AnimationChoice& choice) {
+    addValueOption(command, "--animation", "N|NAME|all",
+                   "the animations to play: glTF animation N or NAME, or all of them\n"
+                   "together (default); a JSON scene's tracks are animation 0",
+                   [&choice](const std::string& option, const std::string& text) {
+                       if (text.empty()) throw InputError("", option, "expected an index, a name or all");
+                       choice.animation = text;
+                   })
+        ->group(kSceneGroup);
+    addValueOption(command, "--time", "T",
+                   "pose the scene at T seconds (default 0); before the first key and\n"
+                   "after the last the animation holds its end values",
+                   [&choice](const std::string& option, const std::string& text) { choice.time = parseDouble(option, text); })
+        ->group(kSceneGroup);
+}
+
+void addInputOptions(CLI::App& command, InputPolicy& input, std::optional<std::uint64_t>& maxMemory) {
+    addValueOption(command, "--allow-outside", "PATH",
+                   "let scene files name files inside PATH (a folder or a file) even\n"
+                   "though it lies outside their own folder (repeatable; by default a\n"
+                   "file may name only files in its own folder: docs/reliability.md)",
+                   [&input](const std::string& option, const std::string& path) {
+                       std::error_code error;
+                       if (path.empty() || !std::filesystem::exists(path, error)) {
+                           throw InputError("", option, "no such file or folder: '" + path + "'");
+                       }
+                       input.confinement.allowOutside.emplace_back(path);
+                   })
+        ->group(kInputGroup);
+    addValueOption(command, "--max-memory", "SIZE",
+                   "refuse (exit 2) input whose loading and rendering would take more\n"
+                   "than SIZE bytes (512M, 4G, 1.5GiB; default 3/4 of the physical\n"
+                   "memory, docs/reliability.md, \"Limits\")",
+                   [&maxMemory](const std::string& option, const std::string& text) { maxMemory = parseByteSize(option, text); })
+        ->group(kInputGroup);
+}
+
+void addSceneOptions(CLI::App& command, SceneArguments& scene) {
+    addScenePositional(command, scene.path);
+    addImageSizeOptions(command, scene.size);
+    addGltfChoiceOptions(command, scene.gltf);
+    addAnimationOptions(command, scene.animation);
+    addInputOptions(command, scene.gltf.input, scene.maxMemory);
+}
+
+void addThreadsOption(CLI::App& command, const std::string& description, std::function<void(int)> take) {
+    addValueOption(command, "--threads", "N", description,
+                   [take = std::move(take)](const std::string& option, const std::string& text) {
+                       take(parseThreadCount(option, text));
+                   })
+        ->group(kBackendGroup);
+}
+
+void addBackendOptions(CLI::App& command, BackendOptions& options) {
+    addValueOption(command, "--backend", "tiled|reference",
+                   "the rasterizer: tiled (default) bins triangles into tiles and\n"
+                   "rasterizes them in parallel; reference walks each triangle's\n"
+                   "bounding box, one at a time: the definition the tiled one is\n"
+                   "checked against (docs/performance.md)",
+                   [&options](const std::string& option, const std::string& text) {
+                       if (auto kind = parseRasterBackendName(text)) options.backend = *kind;
+                       else throw InputError("", option, "expected reference or tiled, got '" + text + "'");
+                   })
+        ->group(kBackendGroup);
+    addThreadsOption(command, "use at most N threads (1.." + std::to_string(kMaxThreads) + "; default: every core)",
+                     [&options](int threads) { options.threads = threads; });
+    addValueOption(command, "--hidden-surface-removal", "on|off",
+                   "tiled: shade only the fragments of opaque draws that stay\n"
+                   "visible (default on; the picture is the same either way, off\n"
+                   "measures shading every fragment, docs/performance.md)",
+                   [&options](const std::string& option, const std::string& text) {
+                       if (text != "on" && text != "off") throw InputError("", option, "expected on or off, got '" + text + "'");
+                       options.hideSurfaces = text == "on";
+                   })
+        ->group(kBackendGroup);
+}
+
+void addTextureLodOption(CLI::App& command, TextureLodRule& rule) {
+    addValueOption(command, "--texture-lod", "llvmpipe|quad|pixel",
+                   "how a texture's level of detail is chosen: llvmpipe (default)\n"
+                   "once per 2x2 pixel quad with Mesa llvmpipe's log2 approximation,\n"
+                   "so that --samples 1 renders match llvmpipe pixel for pixel; quad\n"
+                   "the same with an exact log2, as GPUs do; pixel by the GL formula\n"
+                   "from each pixel's own derivatives (docs/scene-format.md)",
+                   [&rule](const std::string& option, const std::string& text) {
+                       for (TextureLodRule r : {TextureLodRule::PerPixel, TextureLodRule::PerQuad, TextureLodRule::Llvmpipe}) {
+                           if (text == textureLodRuleName(r)) {
+                               rule = r;
+                               return;
+                           }
+                       }
+                       throw InputError("", option, "expected pixel, quad or llvmpipe, got '" + text + "'");
+                   });
 }
 
 MemoryBudget makeMemoryBudget(const std::optional<std::uint64_t>& maxMemory) {
     return MemoryBudget(maxMemory.value_or(defaultMemoryLimit()));
 }
 
-bool ArgumentCursor::takeSceneArgument(const std::string& word, SceneArguments& scene) {
-    if (takeInputArgument(word, scene.gltf.input, scene.maxMemory)) {
-    } else if (word == "--width") {
-        scene.size.width = parseImageDimension(word, valueFor(word));
-    } else if (word == "--height") {
-        scene.size.height = parseImageDimension(word, valueFor(word));
-    } else if (word == "--samples") {
-        scene.size.samples = parsePositiveInt(word, valueFor(word));
-        if (!isSupportedSampleCount(*scene.size.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
-    } else if (word == "--scene") {
-        const std::string& text = valueFor(word);
-        scene.gltf.sceneIndex = text == "0" ? 0 : parsePositiveInt(word, text);
-    } else if (word == "--camera") {
-        scene.gltf.camera = valueFor(word);
-    } else if (parseAnimationOption(word, *this, scene.animation)) {
-    } else if (!word.empty() && word[0] == '-') {
-        return false;
-    } else if (scene.path.empty()) {
-        scene.path = word;
-    } else {
-        throw InputError("", word, "unexpected argument: only one scene at a time");
-    }
-    return true;
-}
-
-int ArgumentCursor::parsePositiveInt(const std::string& option, const std::string& text) {
+int parsePositiveInt(const std::string& option, const std::string& text) {
     int value = 0;
     auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (error != std::errc() || end != text.data() + text.size() || value <= 0) {
@@ -75,7 +197,7 @@ int ArgumentCursor::parsePositiveInt(const std::string& option, const std::strin
     return value;
 }
 
-int ArgumentCursor::parseImageDimension(const std::string& option, const std::string& text) {
+int parseImageDimension(const std::string& option, const std::string& text) {
     int value = parsePositiveInt(option, text);
     if (value > kMaxImageDimension) {
         throw InputError("", option, "must be at most " + std::to_string(kMaxImageDimension) + ", got " + text);
@@ -83,18 +205,7 @@ int ArgumentCursor::parseImageDimension(const std::string& option, const std::st
     return value;
 }
 
-TextureLodRule ArgumentCursor::parseTextureLodRule(const std::string& option, const std::string& text) {
-    for (TextureLodRule rule : {TextureLodRule::PerPixel, TextureLodRule::PerQuad, TextureLodRule::Llvmpipe})
-        if (text == textureLodRuleName(rule)) return rule;
-    throw InputError("", option, "expected pixel, quad or llvmpipe, got '" + text + "'");
-}
-
-RasterBackendKind ArgumentCursor::parseRasterBackend(const std::string& option, const std::string& text) {
-    if (auto kind = parseRasterBackendName(text)) return *kind;
-    throw InputError("", option, "expected reference or tiled, got '" + text + "'");
-}
-
-int ArgumentCursor::parseThreadCount(const std::string& option, const std::string& text) {
+int parseThreadCount(const std::string& option, const std::string& text) {
     int value = parsePositiveInt(option, text);
     if (value > kMaxThreads) {
         throw InputError("", option, "must be at most " + std::to_string(kMaxThreads) + ", got " + text);
@@ -102,35 +213,7 @@ int ArgumentCursor::parseThreadCount(const std::string& option, const std::strin
     return value;
 }
 
-bool parseAnimationOption(const std::string& word, ArgumentCursor& cursor, AnimationChoice& choice) {
-    if (word == "--animation") {
-        const std::string& text = cursor.valueFor(word);
-        if (text.empty()) throw InputError("", word, "expected an index, a name or all");
-        choice.animation = text;
-    } else if (word == "--time") {
-        choice.time = ArgumentCursor::parseDouble(word, cursor.valueFor(word));
-    } else {
-        return false;
-    }
-    return true;
-}
-
-bool parseBackendOption(const std::string& word, ArgumentCursor& cursor, BackendOptions& options) {
-    if (word == "--backend") {
-        options.backend = ArgumentCursor::parseRasterBackend(word, cursor.valueFor(word));
-    } else if (word == "--threads") {
-        options.threads = ArgumentCursor::parseThreadCount(word, cursor.valueFor(word));
-    } else if (word == "--hidden-surface-removal") {
-        const std::string value = cursor.valueFor(word);
-        if (value != "on" && value != "off") throw InputError("", word, "expected on or off, got '" + value + "'");
-        options.hideSurfaces = value == "on";
-    } else {
-        return false;
-    }
-    return true;
-}
-
-double ArgumentCursor::parseDouble(const std::string& option, const std::string& text) {
+double parseDouble(const std::string& option, const std::string& text) {
     char* end = nullptr;
     double value = std::strtod(text.c_str(), &end);
     if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value)) {

@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <chrono>
 #include <filesystem>
+#include <memory>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -25,42 +27,28 @@
 #include "exit_codes.hpp"
 #include "scene_warnings.hpp"
 #include "shading_arguments.hpp"
+#include "frame_timing.hpp"
+#include "verbosity.hpp"
 
 namespace rasterpipe::cli {
 
 namespace {
 
-const std::string kAnimateUsage = R"(usage: rasterpipe animate SCENE -o frames/%04d.png [options]
-
-Renders the scene's animation (glTF animations, JSON scene tracks) frame by frame; frame f
-is the scene at time f / fps. Every frame is written atomically: an interrupted run leaves
-only complete frames, and --skip-existing resumes it.
-
-options:
-  -o, --output PATTERN     frame file names with one %d or %0Nd (frames/%04d.png); the
-                           directory must exist. Or one .gif file: an animated GIF, looping,
-                           written through OpenImageIO when every frame is rendered
-  --fps F                  frames per second (default 24)
-  --frames A:B             render frames A to B, inclusive
-  --duration S             render frames 0 .. round(S * fps) - 1 (default: up to the last
-                           key, frame floor(end * fps))
-  --shard I/N              render only the frames f with f mod N = I (0 <= I < N); without it
-                           the shard comes from SLURM_ARRAY_TASK_ID (a Slurm job array) or
-                           JOB_COMPLETION_INDEX (a Kubernetes indexed job, with --shards N)
-  --shards N               the number of shards when the environment gives only the index
-  --skip-existing          leave frames whose file already exists (resume a pre-empted run)
-  --width W, --height H, --samples N, --scene N, --camera N|NAME   as for render
-  --animation N|NAME|all   as for render
-)" + std::string(kShadingOptionsUsage) + std::string(kBackendOptionsUsage) + std::string(kInputOptionsUsage) +
-                                  R"(  -q, --quiet              no progress output
-
-Frame f is exactly what 'rasterpipe render --time f/fps' writes with the same options.
+constexpr const char* kAnimateFooter = R"(Renders the scene's animation (glTF animations, JSON scene tracks) frame by frame; frame f
+is the scene at time f / fps, exactly what 'rasterpipe render --time f/fps' writes with the
+same options. Every frame is written atomically: an interrupted run leaves only complete
+frames, and --skip-existing resumes it.
 
 Progress: a bar on a terminal (stderr), one line per frame otherwise.
 SIGINT/SIGTERM: the frame in flight is finished, then the command stops with 130/143.
-exit codes: 0 every frame of the shard written, 2 bad input, 3 internal error,
-            130/143 stopped by SIGINT/SIGTERM (every frame written so far is complete)
-)";
+
+Examples:
+  rasterpipe animate scenes/animation/flythrough.json -o frames/%04d.png --fps 30
+  rasterpipe animate model.glb -o turn.gif --frames 0:47 --width 320
+  rasterpipe animate model.glb -o frames/%04d.png --shard 2/8 --skip-existing
+
+Exit codes: 0 every frame of the shard written, 2 bad input, 3 internal error,
+130/143 stopped by SIGINT/SIGTERM (every frame written so far is complete))";
 
 // Frames per second above this are a typo.
 constexpr double kMaxFps = 1000;
@@ -76,45 +64,7 @@ struct AnimateOptions {
     std::optional<Shard> shard;
     std::optional<long> shards;
     bool skipExisting = false;
-    bool quiet = false;
 };
-
-AnimateOptions parseAnimateArguments(const Arguments& args) {
-    AnimateOptions o;
-    ArgumentCursor cursor(args);
-    while (!cursor.done()) {
-        std::string word = cursor.next();
-        if (word == "-o" || word == "--output") {
-            o.output = cursor.valueFor(word);
-        } else if (word == "--fps") {
-            o.fps = ArgumentCursor::parseDouble(word, cursor.valueFor(word));
-            if (!(o.fps > 0 && o.fps <= kMaxFps)) throw InputError("", word, "must be above 0 and at most 1000");
-        } else if (word == "--frames") {
-            o.frames = parseFrameRange(cursor.valueFor(word));
-        } else if (word == "--duration") {
-            o.duration = ArgumentCursor::parseDouble(word, cursor.valueFor(word));
-        } else if (word == "--shard") {
-            o.shard = parseShard(cursor.valueFor(word));
-        } else if (word == "--shards") {
-            o.shards = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
-        } else if (word == "--skip-existing") {
-            o.skipExisting = true;
-        } else if (word == "-q" || word == "--quiet") {
-            o.quiet = true;
-        } else if (word == "--time") {
-            throw InputError("", word, "animate renders many times: use --frames, --duration and --fps");
-        } else if (parseBackendOption(word, cursor, o.backend) || parseShadingOption(word, cursor, o.shading) ||
-                   cursor.takeSceneArgument(word, o.scene)) {
-        } else {
-            throw InputError("", word, "unknown option (see 'rasterpipe animate --help')");
-        }
-    }
-    if (o.scene.path.empty()) throw InputError("", "", "no scene given (see 'rasterpipe animate --help')");
-    if (o.output.empty()) throw InputError("", "", "no output given: use -o frames/%04d.png");
-    if (o.frames && o.duration) throw InputError("", "--duration", "give --frames or --duration, not both");
-    if (o.shard && o.shards) throw InputError("", "--shards", "is for an index from the environment; --shard I/N says both");
-    return o;
-}
 
 // One line per frame when stderr is not a terminal (a log, CI, a scheduler's output file);
 // a bar redrawn in place when it is.
@@ -144,14 +94,58 @@ private:
     bool quiet_, terminal_;
 };
 
+int runAnimate(const CLI::App& command, AnimateOptions& o);
+
 }  // namespace
 
-int runAnimate(const Arguments& args) {
-    if (wantsHelp(args)) {
-        std::cout << kAnimateUsage;
-        return kExitSuccess;
-    }
-    AnimateOptions o = parseAnimateArguments(args);
+CommandRunner defineAnimateCommand(CLI::App& command) {
+    auto o = std::make_shared<AnimateOptions>();
+    command.footer(kAnimateFooter);
+    addValueOption(command, "-o,--output", "PATTERN",
+                   "frame file names with one %d or %0Nd (frames/%04d.png); the\n"
+                   "directory must exist. Or one .gif file: an animated GIF, looping,\n"
+                   "written through OpenImageIO when every frame is rendered",
+                   o->output);
+    addValueOption(command, "--fps", "F", "frames per second (default 24, at most 1000)",
+                   [o](const std::string& option, const std::string& text) {
+                       o->fps = parseDouble(option, text);
+                       if (!(o->fps > 0 && o->fps <= kMaxFps)) throw InputError("", option, "must be above 0 and at most 1000");
+                   })
+        ->group("Frames");
+    addValueOption(command, "--frames", "A:B", "render frames A to B, inclusive",
+                   [o](const std::string&, const std::string& text) { o->frames = parseFrameRange(text); })
+        ->group("Frames");
+    addValueOption(command, "--duration", "S",
+                   "render frames 0 .. round(S * fps) - 1 (default: up to the last\n"
+                   "key, frame floor(end * fps))",
+                   [o](const std::string& option, const std::string& text) { o->duration = parseDouble(option, text); })
+        ->group("Frames");
+    addValueOption(command, "--shard", "I/N",
+                   "render only the frames f with f mod N = I (0 <= I < N); without it\n"
+                   "the shard comes from SLURM_ARRAY_TASK_ID (a Slurm job array) or\n"
+                   "JOB_COMPLETION_INDEX (a Kubernetes indexed job, with --shards N)",
+                   [o](const std::string&, const std::string& text) { o->shard = parseShard(text); })
+        ->group("Frames");
+    addValueOption(command, "--shards", "N", "the number of shards when the environment gives only the index",
+                   [o](const std::string& option, const std::string& text) { o->shards = parsePositiveInt(option, text); })
+        ->group("Frames");
+    addFlag(command, "--skip-existing", "leave frames whose file already exists (resume a pre-empted run)", o->skipExisting)
+        ->group("Frames");
+    addSceneOptions(command, o->scene);
+    addShadingOptions(command, o->shading);
+    addBackendOptions(command, o->backend);
+    return [&command, o] { return runAnimate(command, *o); };
+}
+
+namespace {
+
+int runAnimate(const CLI::App& command, AnimateOptions& o) {
+    rejectExtraWords(command, "animate", "only one scene at a time");
+    if (o.scene.animation.time) throw InputError("", "--time", "animate renders many times: use --frames, --duration and --fps");
+    if (o.scene.path.empty()) throw InputError("", "", "no scene given (see 'rasterpipe animate --help')");
+    if (o.output.empty()) throw InputError("", "", "no output given: use -o frames/%04d.png");
+    if (o.frames && o.duration) throw InputError("", "--duration", "give --frames or --duration, not both");
+    if (o.shard && o.shards) throw InputError("", "--shards", "is for an index from the environment; --shard I/N says both");
     // One animated GIF (through the OpenImageIO module), or a sequence of PNG frames.
     const bool gif = hasExtension(o.output, {".gif"});
     std::optional<FramePattern> pattern;
@@ -176,7 +170,7 @@ int runAnimate(const Arguments& args) {
     } else if (auto fromEnvironment = shardFromEnvironment([](const char* name) { return std::getenv(name); }, o.shards)) shard = *fromEnvironment;
     else if (o.shards) throw InputError("", "--shards", "no shard index in the environment (JOB_COMPLETION_INDEX, SLURM_ARRAY_TASK_ID): use --shard I/N");
     std::vector<long> frames = framesOfShard(range, shard);
-    if (!o.quiet) {
+    if (!quiet()) {
         std::cerr << "rasterpipe animate: " << frames.size() << " of frames " << range.first << ".." << range.last << " at " << o.fps
                   << " fps" << (shard.source.empty() ? "" : ", shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) + " (" + shard.source + ")")
                   << "\n";
@@ -187,7 +181,7 @@ int runAnimate(const Arguments& args) {
     renderOptions.backendKind = o.backend.backend;
     renderOptions.memory = &budget;
     applyShadingArguments(o.shading, scene, renderOptions);
-    Progress progress(frames.size(), o.quiet);
+    Progress progress(frames.size(), quiet());
     // GIF has one bit of alpha at most: its frames are opaque.
     const bool withAlpha = !gif && scene.background.w < 1.0f;
     std::vector<Srgb8Image> gifFrames;
@@ -207,7 +201,9 @@ int runAnimate(const Arguments& args) {
         }
         Scene posed = scene;
         if (posed.animation) posed.animation->pose(posed, static_cast<double>(frame) / o.fps);
+        auto frameStart = std::chrono::steady_clock::now();
         RenderResult result = renderScene(posed, renderOptions);
+        if (verbose()) std::cerr << "rasterpipe animate: frame " << frame << " rendered in " << millisecondsSince(frameStart) << " ms\n";
         if (frame == frames.front()) printRenderWarnings("animate", posed, result.counts);
         LinearImage resolved = result.framebuffer.resolve();
         toneMapImage(resolved, o.shading.toneMapping, o.shading.exposureEv);
@@ -222,5 +218,7 @@ int runAnimate(const Arguments& args) {
     if (gif) oiioModule("to write animated GIF files").writeSrgb8Animation(o.output, gifFrames, o.fps);
     return kExitSuccess;
 }
+
+}  // namespace
 
 }  // namespace rasterpipe::cli

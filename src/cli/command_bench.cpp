@@ -29,14 +29,13 @@
 #include "frame_statistics.hpp"
 #include "frame_timing.hpp"
 #include "scene_warnings.hpp"
+#include "verbosity.hpp"
 
 namespace rasterpipe::cli {
 
 namespace {
 
-const std::string kBenchUsage = R"(usage: rasterpipe bench SCENE [options]
-
-Loads SCENE (JSON, .gltf or .glb) once, renders one warm-up frame, then renders it N more
+constexpr const char* kBenchFooter = R"(Loads SCENE (JSON, .gltf or .glb) once, renders one warm-up frame, then renders it N more
 times and prints one line (keys in this order, space separated):
 
   frames=N ms_per_frame_median=X ms_per_frame_min=Y triangles=T pixels=WxH threads=T
@@ -48,21 +47,12 @@ part of it (nothing is written). triangles counts the triangles submitted per fr
 the threads allowed, load_ms the time to load the scene file (decoding textures and building
 mipmaps included).
 
-options:
-  --width W, --height H    image size in pixels (1..16384), as for render (default: the scene's)
-  --samples N              samples per pixel: 1, 2, 4, 8 or 16 (default: the scene's)
-  --frames N               frames timed after the warm-up frame (default 10)
-  --stats                  after the line, on standard error: the last frame's time per
-                           stage and its counts, as render --stats prints them (resolve,
-                           encode and write are not part of a bench frame: 0); timing the
-                           stages reads the clock once per fragment batch
-)" + std::string(kShadingOptionsUsage) + std::string(kBackendOptionsUsage) + R"(  --scene N                glTF: bench scene N instead of the default scene
-  --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
-  --animation N|NAME|all, --time T   as for render: bench the frame at time T
-)" + std::string(kInputOptionsUsage) + R"(
-exit codes: 0 measured, 2 bad input or usage, or over a limit, 3 internal error,
-4 the OpenImageIO module is missing (README.md, "Exit codes")
-)";
+Examples:
+  rasterpipe bench scenes/showcase.json --frames 20
+  rasterpipe bench model.glb --width 1920 --height 1080 --threads 1 --backend reference
+
+Exit codes: 0 measured, 2 bad input or usage, or over a limit, 3 internal error,
+4 the OpenImageIO module is missing (README.md, "Exit codes"))";
 
 struct BenchOptions {
     BenchArguments bench;
@@ -71,31 +61,33 @@ struct BenchOptions {
     bool stats = false;
 };
 
-BenchOptions parseBenchArguments(const Arguments& args) {
-    BenchOptions o;
-    ArgumentCursor cursor(args);
-    while (!cursor.done()) {
-        std::string word = cursor.next();
-        if (takeBenchArgument(cursor, word, o.bench)) continue;
-        if (word == "--stats") {
-            o.stats = true;
-            continue;
-        }
-        if (parseShadingOption(word, cursor, o.shading)) continue;
-        if (!parseBackendOption(word, cursor, o.backend)) throw InputError("", word, "unknown option (see 'rasterpipe bench --help')");
-    }
-    if (o.bench.scene.path.empty()) throw InputError("", "", "no scene given (see 'rasterpipe bench --help')");
-    return o;
-}
+int runBench(const CLI::App& command, BenchOptions& o);
 
 }  // namespace
 
-int runBench(const Arguments& args) {
-    if (wantsHelp(args)) {
-        std::cout << kBenchUsage;
-        return kExitSuccess;
-    }
-    BenchOptions o = parseBenchArguments(args);
+CommandRunner defineBenchCommand(CLI::App& command) {
+    auto o = std::make_shared<BenchOptions>();
+    command.footer(kBenchFooter);
+    addBenchOptions(command, o->bench);
+    addShadingOptions(command, o->shading);
+    addBackendOptions(command, o->backend);
+    addFlag(command, "--stats",
+            "after the line, on standard error: the last frame's time per\n"
+            "stage and its counts, as render --stats prints them (resolve,\n"
+            "encode and write are not part of a bench frame: 0); timing the\n"
+            "stages reads the clock once per fragment batch (as --verbose)",
+            o->stats)
+        ->group("Output");
+    return [&command, o] { return runBench(command, *o); };
+}
+
+namespace {
+
+
+int runBench(const CLI::App& command, BenchOptions& o) {
+    rejectExtraWords(command, "bench", "only one scene at a time");
+    if (o.bench.scene.path.empty()) throw InputError("", "", "no scene given (see 'rasterpipe bench --help')");
+    o.stats = o.stats || verbose();
 
     auto loadStart = std::chrono::steady_clock::now();
     SceneArguments& s = o.bench.scene;
@@ -143,5 +135,7 @@ int runBench(const Arguments& args) {
     if (o.stats) printFrameStatistics(std::cerr, lastCounts, lastTimes, OutputTimes{});
     return kExitSuccess;
 }
+
+}  // namespace
 
 }  // namespace rasterpipe::cli

@@ -7,6 +7,8 @@
 // OpenImageIO module (oiio/oiio_module.hpp), loaded only now, so that commands which do not
 // read images through OpenImageIO do not pay for loading it.
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,65 +27,50 @@ namespace {
 using compare::CompareOutcome;
 using compare::CompareRequest;
 
-constexpr const char* kCompareUsage = R"(usage: rasterpipe compare ACTUAL EXPECTED [options]
-       rasterpipe compare --dir ACTUAL_DIR EXPECTED_DIR [--report REPORT.html] [options]
+constexpr const char* kCompareFooter = R"(Compares images channel by channel as floats in 0..1 (8-bit v is v/255), with idiff's rules.
+A pixel is over a threshold when any of its channels differs by more than it. With --dir,
+ACTUAL and EXPECTED are folders whose images of the same name are compared. idiff's
+one-dash spellings (-fail 0.004) are accepted too.
 
-Compares images channel by channel as floats in 0..1 (8-bit v is v/255), with idiff's rules.
-A pixel is over a threshold when any of its channels differs by more than it.
+Examples:
+  rasterpipe compare actual.png expected.png --fail 0.004 --failpercent 0.1 --diff diff.png
+  rasterpipe compare --dir out/ golden/ --report report.html
 
-thresholds (idiff's defaults):
-  --fail X          per-channel difference a pixel fails at (1e-6)
-  --failpercent P   percentage of pixels allowed to fail (0)
-  --hardfail X      fail if any channel of any pixel differs by more (inf)
-  --warn X          per-channel difference a pixel warns at (1e-6)
-  --warnpercent P   percentage of pixels allowed to warn (0)
-  --hardwarn X      warn if any channel of any pixel differs by more (inf)
-  --minssim S       also fail when the mean SSIM is below S (not idiff's; unchecked by default)
-output:
-  --json            print a JSON object instead of the summary line
-  --diff D.png      write a difference picture (heat map over the dimmed expected image)
-  --side-by-side S.png  write expected | actual | difference
-  --report R.html   with --dir: write a self-contained HTML report
-exit codes: 0 pass or warn, 1 fail, 2 trouble (unreadable file, different sizes or channels)
-)";
+Exit codes: 0 pass or warn, 1 fail, 2 trouble (unreadable file, different sizes or channels),
+4 the OpenImageIO module is missing)";
 
-// Like ArgumentCursor::parseDouble, but "inf" is a legal value (the default of --hardfail).
+// Like parseDouble, but "inf" is a legal value (the default of --hardfail).
 double parseThreshold(const std::string& option, const std::string& text) {
     if (text == "inf" || text == "infinity") return compare::kInfinity;
-    return ArgumentCursor::parseDouble(option, text);
+    return parseDouble(option, text);
 }
 
-CompareRequest parseRequest(const Arguments& args) {
+struct CompareWords {
     CompareRequest request;
-    std::vector<std::string> positional;
-    ArgumentCursor cursor(args);
-    while (!cursor.done()) {
-        std::string word = cursor.next();
-        // idiff spells its options with one dash; accept that spelling too.
-        if (word.size() > 2 && word[0] == '-' && word[1] != '-') word = "-" + word;
-        if (word == "--fail") request.thresholds.fail = parseThreshold(word, cursor.valueFor(word));
-        else if (word == "--failpercent") request.thresholds.failPercent = parseThreshold(word, cursor.valueFor(word));
-        else if (word == "--hardfail") request.thresholds.hardFail = parseThreshold(word, cursor.valueFor(word));
-        else if (word == "--warn") request.thresholds.warn = parseThreshold(word, cursor.valueFor(word));
-        else if (word == "--warnpercent") request.thresholds.warnPercent = parseThreshold(word, cursor.valueFor(word));
-        else if (word == "--hardwarn") request.thresholds.hardWarn = parseThreshold(word, cursor.valueFor(word));
-        else if (word == "--minssim") request.thresholds.minSSIM = ArgumentCursor::parseDouble(word, cursor.valueFor(word));
-        else if (word == "--json") request.json = true;
-        else if (word == "--dir") request.folders = true;
-        else if (word == "--diff") request.diff = cursor.valueFor(word);
-        else if (word == "--side-by-side") request.sideBySide = cursor.valueFor(word);
-        else if (word == "--report") request.report = cursor.valueFor(word);
-        else if (word.size() > 1 && word[0] == '-') throw InputError("", word, "unknown option (see rasterpipe compare --help)");
-        else positional.push_back(word);
+    std::optional<std::string> actual, expected;
+};
+
+void addThreshold(CLI::App& command, const std::string& name, const std::string& description, double& target) {
+    addValueOption(command, name, "X", description,
+                   [&target](const std::string& option, const std::string& text) { target = parseThreshold(option, text); })
+        ->group("Thresholds (idiff's defaults)");
+}
+
+CompareRequest finishRequest(const CLI::App& command, CompareWords& words) {
+    CompareRequest& request = words.request;
+    std::size_t given = (words.actual ? 1 : 0) + (words.expected ? 1 : 0);
+    for (const std::string& word : command.remaining()) {
+        if (word.size() > 1 && word[0] == '-') throw InputError("", word, "unknown option (see rasterpipe compare --help)");
+        ++given;
     }
     compare::validateThresholds(request.thresholds);
     const char* what = request.folders ? "ACTUAL_DIR and EXPECTED_DIR" : "ACTUAL and EXPECTED";
-    if (positional.size() != 2) {
-        throw InputError("", "", std::string("expected two arguments, ") + what + ", got " +
-                                     std::to_string(positional.size()) + " (see rasterpipe compare --help)");
+    if (given != 2) {
+        throw InputError("", "", std::string("expected two arguments, ") + what + ", got " + std::to_string(given) +
+                                     " (see rasterpipe compare --help)");
     }
-    request.actual = positional[0];
-    request.expected = positional[1];
+    request.actual = *words.actual;
+    request.expected = *words.expected;
     if (request.folders && (request.diff || request.sideBySide)) {
         throw InputError("", request.diff ? "--diff" : "--side-by-side",
                          "applies to two images; with --dir the report shows every difference");
@@ -94,20 +81,49 @@ CompareRequest parseRequest(const Arguments& args) {
 
 }  // namespace
 
-int runCompare(const Arguments& args) {
-    for (const std::string& word : args) {
-        if (word == "--help" || word == "-h") {
-            std::cout << kCompareUsage;
-            return kExitSuccess;
+CommandRunner defineCompareCommand(CLI::App& command) {
+    auto w = std::make_shared<CompareWords>();
+    CompareRequest& r = w->request;
+    command.footer(kCompareFooter);
+    addValueOption(command, "ACTUAL", "", "the image (or with --dir the folder) under test", w->actual);
+    addValueOption(command, "EXPECTED", "", "the reference image (or folder)", w->expected);
+    addThreshold(command, "--fail", "per-channel difference a pixel fails at (1e-6)", r.thresholds.fail);
+    addThreshold(command, "--failpercent", "percentage of pixels allowed to fail (0)", r.thresholds.failPercent);
+    addThreshold(command, "--hardfail", "fail if any channel of any pixel differs by more (inf)", r.thresholds.hardFail);
+    addThreshold(command, "--warn", "per-channel difference a pixel warns at (1e-6)", r.thresholds.warn);
+    addThreshold(command, "--warnpercent", "percentage of pixels allowed to warn (0)", r.thresholds.warnPercent);
+    addThreshold(command, "--hardwarn", "warn if any channel of any pixel differs by more (inf)", r.thresholds.hardWarn);
+    addValueOption(command, "--minssim", "S", "also fail when the mean SSIM is below S (not idiff's; unchecked by default)",
+                   [&r](const std::string& option, const std::string& text) { r.thresholds.minSSIM = parseDouble(option, text); })
+        ->group("Thresholds (idiff's defaults)");
+    addFlag(command, "--dir", "compare two folders: ACTUAL_DIR EXPECTED_DIR", r.folders);
+    addFlag(command, "--json", "print a JSON object instead of the summary line", r.json)->group("Output");
+    addValueOption(command, "--diff", "D.png", "write a difference picture (heat map over the dimmed expected image)",
+                   [&r](const std::string&, const std::string& text) { r.diff = text; })
+        ->group("Output");
+    addValueOption(command, "--side-by-side", "S.png", "write expected | actual | difference",
+                   [&r](const std::string&, const std::string& text) { r.sideBySide = text; })
+        ->group("Output");
+    addValueOption(command, "--report", "R.html", "with --dir: write a self-contained HTML report",
+                   [&r](const std::string&, const std::string& text) { r.report = text; })
+        ->group("Output");
+    return [&command, w] {
+        CompareRequest request = finishRequest(command, *w);
+        switch (oiioModule("to compare images").runComparison(request)) {
+            case CompareOutcome::Pass: return kExitSuccess;
+            case CompareOutcome::Fail: return kExitFailure;
+            case CompareOutcome::Trouble: return kExitBadInput;
         }
-    }
-    CompareRequest request = parseRequest(args);
-    switch (oiioModule("to compare images").runComparison(request)) {
-        case CompareOutcome::Pass: return kExitSuccess;
-        case CompareOutcome::Fail: return kExitFailure;
-        case CompareOutcome::Trouble: return kExitBadInput;
-    }
-    return kExitInternalError;
+        return kExitInternalError;
+    };
+}
+
+// idiff spells its options with one dash ("-fail 0.004"): main() passes compare's words
+// through this before parsing.
+std::vector<std::string> withIdiffSpellings(std::vector<std::string> words) {
+    for (std::string& word : words)
+        if (word.size() > 2 && word[0] == '-' && word[1] != '-' && !(word[1] >= '0' && word[1] <= '9')) word = "-" + word;
+    return words;
 }
 
 }  // namespace rasterpipe::cli

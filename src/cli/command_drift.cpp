@@ -1,10 +1,12 @@
 // `rasterpipe drift`: the error-considerations experiment of Parent ch. 2 (orientation/
 // drift.hpp) run for 1 … N steps, written as a CSV table and a log–log chart, one line per
 // update strategy (debug/line_chart.hpp).
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -18,31 +20,24 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "frame_timing.hpp"
+#include "verbosity.hpp"
 
 namespace rasterpipe::cli {
 
 namespace {
 
-constexpr const char* kDriftUsage = R"(usage: rasterpipe drift --csv OUT.csv --chart OUT.png [options]
-
-Rotates a cube by a fixed small angle N times with each of the notes' update strategies
+constexpr const char* kDriftFooter = R"(Rotates a cube by a fixed small angle N times with each of the notes' update strategies
 (transform the data by the delta RM; update the RM by the delta RM; update the angle and
 rebuild the RM), each with and without orthonormalization, and measures how far the result
 is from the exact rotation by N times the angle (docs/orientation.md, "Error
 considerations"). Step counts from 1 to N, ten per decade.
 
-options:
-  --csv OUT.csv            the table: steps, strategy (transform-data, update-matrix,
-                           update-angle), orthonormalized (0/1), precision, position error,
-                           orthonormality error (written atomically)
-  --chart OUT.png          the relative position error against the step count, log-log
-  --steps N                the largest step count (default 100000, at most 10000000)
-  --delta DEG              the angle of one step in degrees (default 1)
-  --precision float|double the arithmetic (default float, where the drift shows soonest)
-  -q, --quiet              print nothing on success
+Examples:
+  rasterpipe drift --csv drift.csv --chart drift.png
+  rasterpipe drift --csv drift.csv --chart drift.png --steps 1000000 --precision double
 
-exit codes: 0 written, 2 bad input
-)";
+Exit codes: 0 written, 2 bad input)";
 
 constexpr int kMaxSteps = 10'000'000;
 constexpr int kCountsPerDecade = 10;
@@ -59,35 +54,55 @@ std::vector<int> stepCounts(int most) {
     return counts;
 }
 
-}  // namespace
-
-int runDrift(const Arguments& args) {
-    if (wantsHelp(args)) {
-        std::cout << kDriftUsage;
-        return kExitSuccess;
-    }
+struct DriftOptions {
     std::string csvPath, chartPath;
     int steps = 100000;
     double delta = 1.0;
-    bool useFloat = true, quiet = false;
-    ArgumentCursor cursor(args);
-    while (!cursor.done()) {
-        std::string word = cursor.next();
-        if (word == "--csv") csvPath = cursor.valueFor(word);
-        else if (word == "--chart") chartPath = cursor.valueFor(word);
-        else if (word == "--steps") {
-            steps = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
-            if (steps > kMaxSteps) throw InputError("", word, "must be at most " + std::to_string(kMaxSteps));
-        } else if (word == "--delta") {
-            delta = ArgumentCursor::parseDouble(word, cursor.valueFor(word));
-            if (!(std::abs(delta) > 0 && std::abs(delta) <= 180)) throw InputError("", word, "must be non-zero and at most 180 degrees");
-        } else if (word == "--precision") {
-            std::string text = cursor.valueFor(word);
-            if (text != "float" && text != "double") throw InputError("", word, "expected float or double, got '" + text + "'");
-            useFloat = text == "float";
-        } else if (word == "-q" || word == "--quiet") quiet = true;
-        else throw InputError("", word, "unknown argument (see 'rasterpipe drift --help')");
-    }
+    bool useFloat = true;
+};
+
+int runDrift(const CLI::App& command, const DriftOptions& o);
+
+}  // namespace
+
+CommandRunner defineDriftCommand(CLI::App& command) {
+    auto o = std::make_shared<DriftOptions>();
+    command.footer(kDriftFooter);
+    addValueOption(command, "--csv", "OUT.csv",
+                   "the table: steps, strategy (transform-data, update-matrix,\n"
+                   "update-angle), orthonormalized (0/1), precision, position error,\n"
+                   "orthonormality error (written atomically)",
+                   o->csvPath);
+    addValueOption(command, "--chart", "OUT.png", "the relative position error against the step count, log-log", o->chartPath);
+    addValueOption(command, "--steps", "N", "the largest step count (default 100000, at most 10000000)",
+                   [o](const std::string& option, const std::string& text) {
+                       o->steps = parsePositiveInt(option, text);
+                       if (o->steps > kMaxSteps) throw InputError("", option, "must be at most " + std::to_string(kMaxSteps));
+                   });
+    addValueOption(command, "--delta", "DEG", "the angle of one step in degrees (default 1)",
+                   [o](const std::string& option, const std::string& text) {
+                       o->delta = parseDouble(option, text);
+                       if (!(std::abs(o->delta) > 0 && std::abs(o->delta) <= 180)) {
+                           throw InputError("", option, "must be non-zero and at most 180 degrees");
+                       }
+                   });
+    addValueOption(command, "--precision", "float|double", "the arithmetic (default float, where the drift shows soonest)",
+                   [o](const std::string& option, const std::string& text) {
+                       if (text != "float" && text != "double") throw InputError("", option, "expected float or double, got '" + text + "'");
+                       o->useFloat = text == "float";
+                   });
+    return [&command, o] { return runDrift(command, *o); };
+}
+
+namespace {
+
+int runDrift(const CLI::App& command, const DriftOptions& o) {
+    rejectExtraWords(command, "drift", "drift takes no positional arguments");
+    const std::string& csvPath = o.csvPath;
+    const std::string& chartPath = o.chartPath;
+    const int steps = o.steps;
+    const double delta = o.delta;
+    const bool useFloat = o.useFloat;
     if (csvPath.empty() || chartPath.empty()) throw InputError("", "", "give both --csv OUT.csv and --chart OUT.png");
     if (!hasExtension(chartPath, {".png"})) throw InputError(chartPath, "", "the chart must be a .png file");
     for (const std::string& p : {csvPath, chartPath}) {
@@ -119,6 +134,7 @@ int runDrift(const Arguments& args) {
     chart.yLabel = "relative position error";
     const std::vector<int> counts = stepCounts(steps);
     for (const Variant& v : variants) {
+        auto variantStart = std::chrono::steady_clock::now();
         debug::ChartSeries series{updateStrategyName(v.strategy) + (v.orthonormalize ? " + ortho" : ""), v.rgb, {}, {}};
         for (int n : counts) {
             DriftSetup setup;
@@ -132,12 +148,18 @@ int runDrift(const Arguments& args) {
             series.x.push_back(n);
             series.y.push_back(r.positionError);
         }
+        if (verbose()) {
+            std::cerr << "rasterpipe drift: " << series.name << ": " << counts.size() << " step counts in "
+                      << millisecondsSince(variantStart) << " ms\n";
+        }
         chart.series.push_back(std::move(series));
     }
     writeTextFileAtomically(csvPath, csv.str());
     writeSrgb8Image(chartPath, debug::drawLineChart(chart, kChartWidth, kChartHeight));
-    if (!quiet) std::cout << "rasterpipe drift: wrote " << csvPath << " and " << chartPath << " (" << counts.size() << " step counts, 6 strategies)\n";
+    if (!quiet()) std::cout << "rasterpipe drift: wrote " << csvPath << " and " << chartPath << " (" << counts.size() << " step counts, 6 strategies)\n";
     return kExitSuccess;
 }
+
+}  // namespace
 
 }  // namespace rasterpipe::cli

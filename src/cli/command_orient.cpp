@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,16 +27,15 @@
 
 #include "commands.hpp"
 #include "orient_batch.hpp"
+#include "arguments.hpp"
 #include "exit_codes.hpp"
+#include "verbosity.hpp"
 
 namespace rasterpipe::cli {
 
 namespace {
 
-constexpr const char* kOrientUsage = R"(usage: rasterpipe orient SPEC [--to REPR[,REPR...]] [--json]
-       rasterpipe orient --batch
-
-SPEC  matrix:m00,m01,m02,m10,m11,m12,m20,m21,m22   row-major, P' = R P
+constexpr const char* kOrientFooter = R"(SPEC  matrix:m00,m01,m02,m10,m11,m12,m20,m21,m22   row-major, P' = R P
       quat:s,x,y,z                                 [s, v], normalized
       axis-angle:deg,ax,ay,az                      axis normalized
       expmap:vx,vy,vz                              radians * unit axis
@@ -42,16 +43,22 @@ SPEC  matrix:m00,m01,m02,m10,m11,m12,m20,m21,m22   row-major, P' = R P
 ORDER xyz xzy yxz yzx zxy zyx xyx xzx yxy yzy zxz zyz
 REPR  matrix quat axis-angle expmap fixed-ORDER euler-ORDER (default: all)
 
---json   one JSON object, the same as a --batch output line
---batch  JSON lines on stdin, one JSON line out per line in:
-           {"from": SPEC, "to": [REPR, ...]}
-           {"op": "slerp", "a": SPEC, "b": SPEC, "t": T, "to": [...]}
-           {"op": "nlerp", "a": SPEC, "b": SPEC, "t": T, "to": [...]}
-           {"op": "lerp", "in": REPR, "a": SPEC, "b": SPEC, "t": T, "to": [...]}
-                  (REPR's canonical numbers interpolated linearly: fixed-xyz, expmap, ...)
-           {"op": "compose", "a": SPEC, "b": SPEC, "to": [...]}   (b first, then a)
-         bad lines give {"error": "..."}; an "id" member is copied to the output
-)";
+--batch reads JSON lines on stdin and writes one JSON line out per line in:
+  {"from": SPEC, "to": [REPR, ...]}
+  {"op": "slerp", "a": SPEC, "b": SPEC, "t": T, "to": [...]}
+  {"op": "nlerp", "a": SPEC, "b": SPEC, "t": T, "to": [...]}
+  {"op": "lerp", "in": REPR, "a": SPEC, "b": SPEC, "t": T, "to": [...]}
+         (REPR's canonical numbers interpolated linearly: fixed-xyz, expmap, ...)
+  {"op": "compose", "a": SPEC, "b": SPEC, "to": [...]}   (b first, then a)
+bad lines give {"error": "..."}; an "id" member is copied to the output.
+
+Examples:
+  rasterpipe orient fixed-xyz:0,90,0
+  rasterpipe orient euler-zyx:30,0,0 --to quat,axis-angle --json
+  echo '{"from": "quat:1,0,0,0", "to": ["matrix"]}' | rasterpipe orient --batch
+
+Exit codes: 0 converted (with --batch: all input read, even if some lines were errors),
+2 a bad command line, SPEC or --to value, or unreadable stdin)";
 
 // One orientation request, single or batch.
 struct Request {
@@ -339,46 +346,46 @@ void warnAboutGimbalLock(const Request& request, const std::string& spec) {
     }
 }
 
-int usageError(const std::string& problem) {
-    std::cerr << "rasterpipe orient: " << problem << "\n" << kOrientUsage;
-    return kExitBadInput;
-}
+struct OrientOptions {
+    bool batch = false, json = false;
+    std::optional<std::string> spec;
+    std::optional<std::string> toList;  // every --to, joined with commas
+};
+
+int runOrient(const CLI::App& command, const OrientOptions& o);
 
 }  // namespace
 
-int runOrient(const Arguments& args) {
-    bool batch = false, json = false, sawTo = false;
-    std::string spec, toList;
-    bool haveSpec = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& word = args[i];
-        if (word == "--help" || word == "-h") {
-            std::cout << kOrientUsage;
-            return kExitSuccess;
-        } else if (word == "--batch") {
-            batch = true;
-        } else if (word == "--json") {
-            json = true;
-        } else if (word == "--to") {
-            if (i + 1 >= args.size()) return usageError("--to expects a list of representations");
-            if (sawTo) toList += ",";
-            toList += args[++i];
-            sawTo = true;
-        } else if (word.size() > 1 && word[0] == '-' && !(word[1] >= '0' && word[1] <= '9')) {
-            return usageError("unknown option '" + word + "'");
-        } else if (haveSpec) {
-            return usageError("only one SPEC, got '" + spec + "' and '" + word + "'");
-        } else {
-            spec = word;
-            haveSpec = true;
+CommandRunner defineOrientCommand(CLI::App& command) {
+    auto o = std::make_shared<OrientOptions>();
+    command.footer(kOrientFooter);
+    addValueOption(command, "SPEC", "", "the orientation, such as fixed-xyz:0,90,0 (below)", o->spec);
+    addValueOption(command, "--to", "REPR[,REPR...]", "the representations to print (repeatable; default: all)",
+                   [o](const std::string&, const std::string& text) { o->toList = o->toList ? *o->toList + "," + text : text; });
+    addFlag(command, "--json", "one JSON object, the same as a --batch output line", o->json);
+    addFlag(command, "--batch", "JSON lines on stdin, one JSON line out per line in (below)", o->batch);
+    return [&command, o] { return runOrient(command, *o); };
+}
+
+namespace {
+
+int runOrient(const CLI::App& command, const OrientOptions& o) {
+    for (const std::string& word : command.remaining()) {
+        if (word.size() > 1 && word[0] == '-' && !(word[1] >= '0' && word[1] <= '9')) {
+            throw InputError("", word, "unknown option (see 'rasterpipe orient --help')");
         }
+        throw InputError("", word, "only one SPEC, got '" + o.spec.value_or("") + "' and '" + word + "'");
     }
-    if (batch) {
-        if (haveSpec || json || sawTo)
-            return usageError("--batch reads every request from standard input; it takes no SPEC, --to or --json");
+    if (o.batch) {
+        if (o.spec || o.json || o.toList) {
+            throw InputError("", "--batch", "reads every request from standard input; it takes no SPEC, --to or --json");
+        }
         return runBatch();
     }
-    if (!haveSpec) return usageError("expected a SPEC such as 'fixed-xyz:0,90,0'");
+    if (!o.spec) throw InputError("", "", "expected a SPEC such as 'fixed-xyz:0,90,0' (see 'rasterpipe orient --help')");
+    const std::string& spec = *o.spec;
+    const bool sawTo = o.toList.has_value();
+    const std::string toList = o.toList.value_or("");
 
     Request request;
     try {
@@ -391,13 +398,15 @@ int runOrient(const Arguments& args) {
     } catch (const InputError& error) {
         throw InputError("", "--to", error.problem());
     }
-    if (json) {
+    if (o.json) {
         std::cout << jsonLine(request, nullptr) << "\n";
     } else {
         printTable(request, spec);
     }
-    warnAboutGimbalLock(request, spec);
+    if (!quiet()) warnAboutGimbalLock(request, spec);
     return kExitSuccess;
 }
+
+}  // namespace
 
 }  // namespace rasterpipe::cli

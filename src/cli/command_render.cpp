@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -24,116 +25,76 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "scene_warnings.hpp"
+#include "verbosity.hpp"
 
 namespace rasterpipe::cli {
 
 namespace {
 
-const std::string kRenderUsage = R"(usage: rasterpipe render SCENE -o OUT.png [options]
+constexpr const char* kRenderFooter = R"(SCENE is a JSON scene (.json, docs/scene-format.md) or a glTF 2.0 file (.gltf, .glb).
 
-SCENE is a JSON scene (.json, docs/scene-format.md) or a glTF 2.0 file (.gltf, .glb).
+Examples:
+  rasterpipe render scenes/showcase.json -o showcase.png
+  rasterpipe render model.glb -o model.png --width 512 --samples 4 --background '#00000000'
+  rasterpipe render model.glb -o lit.png --shader pbr --tone-mapping pbr-neutral --exposure 1
 
-options:
-  -o, --output OUT.png     the image to write (written atomically: no partial file, ever)
-  --width W, --height H    image size in pixels (1..16384); giving only one keeps the
-                           scene's aspect ratio
-  --samples N              samples per pixel: 1 (no anti-aliasing), 2, 4, 8 or 16
-  --background COLOR       #RRGGBB or #RRGGBBAA (sRGB); with alpha < FF the PNG has alpha
-  --precision double|float double (default) composes transforms and eye-space positions in
-                           double; float rounds world positions to float, to show the
-                           single-precision jitter of scenes far from the origin
-  --texture-lod llvmpipe|quad|pixel
-                           how a texture's level of detail is chosen: llvmpipe (default)
-                           once per 2x2 pixel quad with Mesa llvmpipe's log2 approximation,
-                           so that --samples 1 renders match llvmpipe pixel for pixel; quad
-                           the same with an exact log2, as GPUs do; pixel by the GL formula
-                           from each pixel's own derivatives (docs/scene-format.md)
-)" + std::string(kShadingOptionsUsage) + std::string(kBackendOptionsUsage) + R"(  --scene N                glTF: render scene N instead of the default scene
-  --camera N|NAME          glTF: use camera N (index) or NAME instead of the first one
-)" + std::string(kAnimationOptionsUsage) + std::string(kInputOptionsUsage) + R"(  --stats                  print the time of each stage and what each stage did with the
-                           triangles and fragments (three lines after the summary)
-  -q, --quiet              print nothing on success
-
-exit codes: 0 written, 2 bad input or usage, or over a limit (nothing written), 3 internal
-error, 4 the OpenImageIO module is missing (README.md, "Exit codes")
-)";
+Exit codes: 0 written, 2 bad input or usage, or over a limit (nothing written), 3 internal
+error, 4 the OpenImageIO module is missing (README.md, "Exit codes"))";
 
 struct RenderCommandOptions {
-    std::string scenePath;
+    SceneArguments scene;
     std::string outputPath;
-    std::optional<int> width, height, samples;
     std::optional<Vec4f> background;
     Precision precision = Precision::Double;
     TextureLodRule textureLod = kDefaultTextureLodRule;
     BackendOptions backend;
     ShadingArguments shading;
-    GltfLoadOptions gltf;
-    std::optional<std::uint64_t> maxMemory;
-    AnimationChoice animation;
-    bool quiet = false;
     bool stats = false;
 };
 
-RenderCommandOptions parseRenderArguments(const Arguments& args) {
-    RenderCommandOptions o;
-    ArgumentCursor cursor(args);
-    while (!cursor.done()) {
-        std::string word = cursor.next();
-        if (word == "-o" || word == "--output") {
-            o.outputPath = cursor.valueFor(word);
-        } else if (word == "--width") {
-            o.width = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
-        } else if (word == "--height") {
-            o.height = ArgumentCursor::parseImageDimension(word, cursor.valueFor(word));
-        } else if (word == "--samples") {
-            o.samples = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
-            if (!isSupportedSampleCount(*o.samples)) throw InputError("", word, "must be 1, 2, 4, 8 or 16");
-        } else if (word == "--background") {
-            std::string text = cursor.valueFor(word);
-            o.background = parseHexColor(text);
-            if (!o.background) throw InputError("", word, "expected #RRGGBB or #RRGGBBAA, got '" + text + "'");
-        } else if (word == "--precision") {
-            std::string text = cursor.valueFor(word);
-            if (text != "double" && text != "float") throw InputError("", word, "expected double or float, got '" + text + "'");
-            o.precision = text == "float" ? Precision::Float : Precision::Double;
-        } else if (word == "--texture-lod") {
-            o.textureLod = ArgumentCursor::parseTextureLodRule(word, cursor.valueFor(word));
-        } else if (parseBackendOption(word, cursor, o.backend)) {
-        } else if (cursor.takeInputArgument(word, o.gltf.input, o.maxMemory)) {
-        } else if (parseShadingOption(word, cursor, o.shading)) {
-        } else if (word == "--scene") {
-            std::string text = cursor.valueFor(word);
-            if (text == "0") o.gltf.sceneIndex = 0;
-            else o.gltf.sceneIndex = ArgumentCursor::parsePositiveInt(word, text);
-        } else if (word == "--camera") {
-            o.gltf.camera = cursor.valueFor(word);
-        } else if (parseAnimationOption(word, cursor, o.animation)) {
-        } else if (word == "--stats") {
-            o.stats = true;
-        } else if (word == "-q" || word == "--quiet") {
-            o.quiet = true;
-        } else if (!word.empty() && word[0] == '-') {
-            throw InputError("", word, "unknown option (see 'rasterpipe render --help')");
-        } else if (o.scenePath.empty()) {
-            o.scenePath = word;
-        } else {
-            throw InputError("", word, "unexpected argument: only one scene can be rendered at a time");
-        }
-    }
-    if (o.scenePath.empty()) throw InputError("", "", "no scene given (see 'rasterpipe render --help')");
-    if (o.outputPath.empty()) throw InputError("", "", "no output given: use -o OUT.png");
-    return o;
-}
+int runRender(const CLI::App& command, RenderCommandOptions& o);
 
 }  // namespace
 
-int runRender(const Arguments& args) {
-    if (wantsHelp(args)) {
-        std::cout << kRenderUsage;
-        return kExitSuccess;
-    }
-    RenderCommandOptions o = parseRenderArguments(args);
-    std::filesystem::path scenePath = o.scenePath;
+CommandRunner defineRenderCommand(CLI::App& command) {
+    auto o = std::make_shared<RenderCommandOptions>();
+    command.footer(kRenderFooter);
+    addValueOption(command, "-o,--output", "OUT.png", "the image to write (written atomically: no partial file, ever)",
+                   o->outputPath);
+    addSceneOptions(command, o->scene);
+    addValueOption(command, "--background", "COLOR", "#RRGGBB or #RRGGBBAA (sRGB); with alpha < FF the PNG has alpha",
+                   [o](const std::string& option, const std::string& text) {
+                       o->background = parseHexColor(text);
+                       if (!o->background) throw InputError("", option, "expected #RRGGBB or #RRGGBBAA, got '" + text + "'");
+                   });
+    addValueOption(command, "--precision", "double|float",
+                   "double (default) composes transforms and eye-space positions in\n"
+                   "double; float rounds world positions to float, to show the\n"
+                   "single-precision jitter of scenes far from the origin",
+                   [o](const std::string& option, const std::string& text) {
+                       if (text != "double" && text != "float") throw InputError("", option, "expected double or float, got '" + text + "'");
+                       o->precision = text == "float" ? Precision::Float : Precision::Double;
+                   });
+    addTextureLodOption(command, o->textureLod);
+    addShadingOptions(command, o->shading);
+    addBackendOptions(command, o->backend);
+    addFlag(command, "--stats",
+            "print the time of each stage and what each stage did with the\n"
+            "triangles and fragments (three lines after the summary; as --verbose)",
+            o->stats)
+        ->group("Output");
+    return [&command, o] { return runRender(command, *o); };
+}
+
+namespace {
+
+
+int runRender(const CLI::App& command, RenderCommandOptions& o) {
+    rejectExtraWords(command, "render", "only one scene can be rendered at a time");
+    if (o.scene.path.empty()) throw InputError("", "", "no scene given (see 'rasterpipe render --help')");
+    if (o.outputPath.empty()) throw InputError("", "", "no output given: use -o OUT.png");
+    o.stats = o.stats || verbose();
+    std::filesystem::path scenePath = o.scene.path;
     std::filesystem::path outputPath = o.outputPath;
     if (!outputPath.parent_path().empty() && !std::filesystem::is_directory(outputPath.parent_path())) {
         throw InputError(o.outputPath, "", "the output directory does not exist");
@@ -141,9 +102,9 @@ int runRender(const Arguments& args) {
     if (!hasExtension(outputPath, {".png"})) throw InputError(o.outputPath, "", "the output must be a .png file");
 
     auto start = std::chrono::steady_clock::now();
-    MemoryBudget budget = makeMemoryBudget(o.maxMemory);
-    o.gltf.input.memory = &budget;
-    Scene scene = loadSceneFile(scenePath, o.gltf, {o.width, o.height, o.samples}, o.animation);
+    MemoryBudget budget = makeMemoryBudget(o.scene.maxMemory);
+    o.scene.gltf.input.memory = &budget;
+    Scene scene = loadSceneFile(scenePath, o.scene.gltf, o.scene.size, o.scene.animation);
     printSceneWarnings("render", scene);
     if (o.background) scene.background = srgbToLinear(*o.background);
 
@@ -171,7 +132,7 @@ int runRender(const Arguments& args) {
     writeSrgb8Image(outputPath, encoded);
     outputTimes.writeMs = millisecondsSince(stageStart);
     auto elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (!o.quiet) {
+    if (!quiet()) {
         std::cout << "rasterpipe render: wrote " << o.outputPath << " (" << scene.width << "x" << scene.height << ", "
                   << scene.samples << (scene.samples == 1 ? " sample" : " samples") << ", "
                   << result.counts.trianglesSubmitted << " triangles, " << result.counts.trianglesClipped
@@ -181,5 +142,7 @@ int runRender(const Arguments& args) {
     if (o.stats) printFrameStatistics(std::cout, result, outputTimes);
     return kExitSuccess;
 }
+
+}  // namespace
 
 }  // namespace rasterpipe::cli

@@ -2,6 +2,8 @@
 // and a JSON file of every stage's vertex data (debug/stage_pictures.hpp,
 // debug/stage_recorder.hpp; docs/debugging.md shows them).
 #include <algorithm>
+#include <chrono>
+#include <memory>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -29,15 +31,15 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "frame_timing.hpp"
 #include "scene_warnings.hpp"
+#include "verbosity.hpp"
 
 namespace rasterpipe::cli {
 
 namespace {
 
-const std::string kStagesUsage = R"(usage: rasterpipe stages SCENE -o DIR [options]
-
-Renders SCENE and writes into DIR (created when it does not exist):
+constexpr const char* kStagesFooter = R"(Renders SCENE and writes into DIR (created when it does not exist):
   1-world.png    world space from an overview camera: the scene, the eye and its frustum
   2-eye.png      eye space: the eye at the origin looking down -z, seen from the side
   3-ndc.png      clip space after the divide: the NDC cube, what clipping kept in the
@@ -45,20 +47,14 @@ Renders SCENE and writes into DIR (created when it does not exist):
   4-screen.png   screen space: the final image with every triangle's outline
   stages.json    every stage's vertex data: object, world, eye, clip (with outcodes),
                  clipped polygons (weights, planes), NDC, screen, fan pieces and culling
+Without --width and --height the pictures keep the scene's aspect ratio, fitted to 400x300.
 
-options:
-  --width W, --height H    picture size (default: the scene's aspect ratio, fitted to 400x300)
-  --samples N              samples per pixel (default: the scene's)
-)" + std::string(kBackendOptionsUsage) + R"(  --scene N, --camera N|NAME   glTF: as for render
-  --animation N|NAME|all, --time T   as for render: the pictures of the frame at time T
-)" + std::string(kInputOptionsUsage) + R"(  --force                  replace files of the five names above even when DIR is not an
-                           earlier stages output (without it, stages replaces them only when
-                           DIR/stages.json is one it wrote; other files are never touched)
-  -q, --quiet              print nothing on success
+Examples:
+  rasterpipe stages scenes/debug/two-triangles.json -o stages/
+  rasterpipe stages model.glb -o stages/ --width 800 --force
 
-exit codes: 0 written, 2 bad input or usage (nothing written), or over a limit, 3 internal
-error, 4 the OpenImageIO module is missing (README.md, "Exit codes")
-)";
+Exit codes: 0 written, 2 bad input or usage (nothing written), or over a limit, 3 internal
+error, 4 the OpenImageIO module is missing (README.md, "Exit codes"))";
 
 // Every file stages writes: its own files, the only ones it ever replaces.
 const char* const kStagesFiles[] = {"1-world.png", "2-eye.png", "3-ndc.png", "4-screen.png", "stages.json"};
@@ -71,26 +67,8 @@ struct StagesOptions {
     SceneArguments scene;
     std::string outputDir;
     BackendOptions backend;
-    bool quiet = false;
     bool force = false;
 };
-
-StagesOptions parseStagesArguments(const Arguments& args) {
-    StagesOptions o;
-    ArgumentCursor cursor(args);
-    while (!cursor.done()) {
-        std::string word = cursor.next();
-        if (cursor.takeSceneArgument(word, o.scene)) continue;
-        if (word == "-o" || word == "--output") o.outputDir = cursor.valueFor(word);
-        else if (parseBackendOption(word, cursor, o.backend)) continue;
-        else if (word == "-q" || word == "--quiet") o.quiet = true;
-        else if (word == "--force") o.force = true;
-        else throw InputError("", word, "unknown option (see 'rasterpipe stages --help')");
-    }
-    if (o.scene.path.empty()) throw InputError("", "", "no scene given (see 'rasterpipe stages --help')");
-    if (o.outputDir.empty()) throw InputError("", "", "no output directory given: use -o DIR");
-    return o;
-}
 
 // True when `file` is a stages.json that `stages` wrote: an object with the keys it writes
 // (debug/stage_recorder.hpp, formatStageDataJson).
@@ -123,20 +101,38 @@ void prepareOutputFolder(const std::filesystem::path& dir, bool force) {
     }
 }
 
+int runStages(const CLI::App& command, StagesOptions& o);
+
 }  // namespace
 
-int runStages(const Arguments& args) {
-    if (wantsHelp(args)) {
-        std::cout << kStagesUsage;
-        return kExitSuccess;
-    }
-    StagesOptions o = parseStagesArguments(args);
+CommandRunner defineStagesCommand(CLI::App& command) {
+    auto o = std::make_shared<StagesOptions>();
+    command.footer(kStagesFooter);
+    addValueOption(command, "-o,--output", "DIR", "the folder to write into (created when it does not exist)", o->outputDir);
+    addFlag(command, "--force",
+            "replace files of the five names above even when DIR is not an\n"
+            "earlier stages output (without it, stages replaces them only when\n"
+            "DIR/stages.json is one it wrote; other files are never touched)",
+            o->force);
+    addSceneOptions(command, o->scene);
+    addBackendOptions(command, o->backend);
+    return [&command, o] { return runStages(command, *o); };
+}
+
+namespace {
+
+int runStages(const CLI::App& command, StagesOptions& o) {
+    rejectExtraWords(command, "stages", "only one scene at a time");
+    if (o.scene.path.empty()) throw InputError("", "", "no scene given (see 'rasterpipe stages --help')");
+    if (o.outputDir.empty()) throw InputError("", "", "no output directory given: use -o DIR");
     std::filesystem::path dir = o.outputDir;
 
     MemoryBudget budget = makeMemoryBudget(o.scene.maxMemory);
     o.scene.gltf.input.memory = &budget;
+    auto loadStart = std::chrono::steady_clock::now();
     Scene scene = loadSceneFile(o.scene.path, o.scene.gltf, o.scene.animation);
     printSceneWarnings("stages", scene);
+    if (verbose()) std::cerr << "rasterpipe stages: loaded " << o.scene.path << " in " << millisecondsSince(loadStart) << " ms\n";
     std::optional<int> width = o.scene.size.width, height = o.scene.size.height;
     double aspect = static_cast<double>(scene.width) / scene.height;
     if (width && !height) height = std::max(1, static_cast<int>(std::lround(*width / aspect)));
@@ -158,8 +154,10 @@ int runStages(const Arguments& args) {
     options.observer = &recorder;
     options.backendKind = o.backend.backend;
     options.memory = &budget;
+    auto renderStart = std::chrono::steady_clock::now();
     RenderResult result = renderScene(scene, options);
     printRenderWarnings("stages", scene, result.counts);
+    if (verbose()) std::cerr << "rasterpipe stages: rendered and recorded the frame in " << millisecondsSince(renderStart) << " ms\n";
     std::vector<debug::StagePicture> pictures = debug::makeStagePictures(scene, recorder.recording(), result.framebuffer);
     for (const debug::StagePicture& picture : pictures) {
         if (std::find(std::begin(kStagesFiles), std::end(kStagesFiles), picture.fileName) == std::end(kStagesFiles)) {
@@ -170,12 +168,14 @@ int runStages(const Arguments& args) {
     prepareOutputFolder(dir, o.force);
     for (const debug::StagePicture& picture : pictures) writeSrgb8Image(dir / picture.fileName, picture.image);
     writeTextFileAtomically(dir / "stages.json", debug::formatStageDataJson(recorder.recording(), o.scene.path));
-    if (!o.quiet) {
+    if (!quiet()) {
         std::cout << "rasterpipe stages: wrote";
         for (const debug::StagePicture& picture : pictures) std::cout << " " << picture.fileName;
         std::cout << " and stages.json to " << o.outputDir << " (" << scene.width << "x" << scene.height << ")\n";
     }
     return kExitSuccess;
 }
+
+}  // namespace
 
 }  // namespace rasterpipe::cli

@@ -1,8 +1,10 @@
 // `rasterpipe trace SCENE --pixel X,Y | --triangle MESH:PRIMITIVE:INDEX [--json]`: follow
 // one pixel or one triangle through every pipeline stage of a real render
 // (debug/pipeline_tracer.hpp; docs/debugging.md explains the report).
+#include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -23,46 +25,30 @@
 #include "shading_arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "frame_timing.hpp"
 #include "scene_warnings.hpp"
+#include "verbosity.hpp"
 
 namespace rasterpipe::cli {
 
 namespace {
 
-const std::string kTraceUsage = R"(usage: rasterpipe trace SCENE --pixel X,Y [options]
-       rasterpipe trace SCENE --triangle MESH:PRIMITIVE:INDEX [options]
+constexpr const char* kTraceFooter = R"(Renders SCENE exactly as `rasterpipe render` does and reports what every stage did: for
+--pixel, every triangle that reached the pixel: object -> world -> eye -> clip coordinates
+with outcodes, the clipped polygon (planes that cut it, new vertices and their weights), NDC,
+screen, edge functions and barycentrics at the pixel, depth against the stored depth, shader
+input and output, and the final pixel value (before tone mapping: linear, sRGB-encoded,
+clamped); for --triangle, one triangle through every stage, the pixels it covered and how
+many survived the depth test. The tracer steps through the reference back end, and checks
+that the --backend one renders the same frame, bit for bit (said on stderr).
 
-Renders SCENE exactly as `rasterpipe render` does and reports what every stage did:
-  --pixel X,Y     every triangle that reached pixel (X, Y) (0,0 is the top-left pixel):
-                  object -> world -> eye -> clip coordinates with outcodes, the clipped
-                  polygon (planes that cut it, new vertices and their weights), NDC, screen,
-                  edge functions and barycentrics at the pixel, depth against the stored
-                  depth, shader input and output, and the final pixel value
-  --triangle MESH:PRIMITIVE:INDEX
-                  one triangle through every stage, the pixels it covered and how many
-                  survived the depth test. MESH is an instance name or index (the order of
-                  "objects" in a JSON scene); PRIMITIVE the glTF primitive of that mesh (0 for
-                  a JSON object); INDEX the triangle in it
+Examples:
+  rasterpipe trace scenes/debug/two-triangles.json --pixel 320,240
+  rasterpipe trace model.glb --triangle 0:0:12 --json -o triangle.json
 
-options:
-  --json                   print JSON instead of the report (numbers with 9 significant digits)
-  -o, --output FILE        write the report to FILE (atomically) instead of standard output
-  --width W, --height H    image size, as for render
-  --samples N              samples per pixel, as for render
-  --texture-lod llvmpipe|quad|pixel   texture level of detail, as for render
-  --backend tiled|reference   the back end whose frame is traced (default tiled): the
-                           tracer steps through the reference back end, and checks that the
-                           tiled one renders the same frame, bit for bit (said on stderr)
-  --threads N              as for render
-  --scene N, --camera N|NAME   glTF: as for render
-  --animation N|NAME|all, --time T   as for render: trace the frame at time T
-  --lights, --shader, --environment…   as for render (the final pixel value is
-                           reported before tone mapping: linear, sRGB-encoded, clamped)
-)" + std::string(kInputOptionsUsage) + R"(
-exit codes: 0 traced, 2 bad input or usage (a pixel outside the image, no such triangle), or
+Exit codes: 0 traced, 2 bad input or usage (a pixel outside the image, no such triangle), or
 over a limit, 3 internal error (and when the back ends disagree), 4 the OpenImageIO module is
-missing (README.md, "Exit codes")
-)";
+missing (README.md, "Exit codes"))";
 
 struct TraceOptions {
     SceneArguments scene;
@@ -74,36 +60,40 @@ struct TraceOptions {
     bool json = false;
 };
 
-TraceOptions parseTraceArguments(const Arguments& args) {
-    TraceOptions o;
-    ArgumentCursor cursor(args);
-    while (!cursor.done()) {
-        std::string word = cursor.next();
-        if (cursor.takeSceneArgument(word, o.scene)) continue;
-        if (word == "--pixel") o.pixel = cursor.valueFor(word);
-        else if (word == "--triangle") o.triangle = cursor.valueFor(word);
-        else if (word == "--json") o.json = true;
-        else if (word == "-o" || word == "--output") o.output = cursor.valueFor(word);
-        else if (parseBackendOption(word, cursor, o.backend)) continue;
-        else if (parseShadingOption(word, cursor, o.shading)) continue;
-        else if (word == "--texture-lod") o.textureLod = ArgumentCursor::parseTextureLodRule(word, cursor.valueFor(word));
-        else throw InputError("", word, "unknown option (see 'rasterpipe trace --help')");
-    }
+int runTrace(const CLI::App& command, TraceOptions& o);
+
+}  // namespace
+
+CommandRunner defineTraceCommand(CLI::App& command) {
+    auto o = std::make_shared<TraceOptions>();
+    command.footer(kTraceFooter);
+    addValueOption(command, "--pixel", "X,Y", "every triangle that reached pixel (X, Y) (0,0 is the top-left pixel)", o->pixel)
+        ->group("What to trace (one of)");
+    addValueOption(command, "--triangle", "MESH:PRIMITIVE:INDEX",
+                   "one triangle through every stage. MESH is an instance name or index\n"
+                   "(the order of \"objects\" in a JSON scene); PRIMITIVE the glTF primitive\n"
+                   "of that mesh (0 for a JSON object); INDEX the triangle in it",
+                   o->triangle)
+        ->group("What to trace (one of)");
+    addFlag(command, "--json", "print JSON instead of the report (numbers with 9 significant digits)", o->json)->group("Output");
+    addValueOption(command, "-o,--output", "FILE", "write the report to FILE (atomically) instead of standard output", o->output)
+        ->group("Output");
+    addSceneOptions(command, o->scene);
+    addTextureLodOption(command, o->textureLod);
+    addShadingOptions(command, o->shading);
+    addBackendOptions(command, o->backend);
+    return [&command, o] { return runTrace(command, *o); };
+}
+
+namespace {
+
+
+int runTrace(const CLI::App& command, TraceOptions& o) {
+    rejectExtraWords(command, "trace", "only one scene at a time");
     if (o.scene.path.empty()) throw InputError("", "", "no scene given (see 'rasterpipe trace --help')");
     if (o.pixel.has_value() == o.triangle.has_value()) {
         throw InputError("", "", "give exactly one of --pixel X,Y and --triangle MESH:PRIMITIVE:INDEX");
     }
-    return o;
-}
-
-}  // namespace
-
-int runTrace(const Arguments& args) {
-    if (wantsHelp(args)) {
-        std::cout << kTraceUsage;
-        return kExitSuccess;
-    }
-    TraceOptions o = parseTraceArguments(args);
     if (o.output) {
         std::filesystem::path out = *o.output;
         if (!out.parent_path().empty() && !std::filesystem::is_directory(out.parent_path())) {
@@ -113,8 +103,10 @@ int runTrace(const Arguments& args) {
     // The same size rules as `rasterpipe render`, so a trace describes the same image.
     MemoryBudget budget = makeMemoryBudget(o.scene.maxMemory);
     o.scene.gltf.input.memory = &budget;
+    auto loadStart = std::chrono::steady_clock::now();
     Scene scene = loadSceneFile(o.scene.path, o.scene.gltf, o.scene.size, o.scene.animation);
     printSceneWarnings("trace", scene);
+    if (verbose()) std::cerr << "rasterpipe trace: loaded " << o.scene.path << " in " << millisecondsSince(loadStart) << " ms\n";
 
     debug::TraceRequest request;
     if (o.pixel) {
@@ -137,8 +129,10 @@ int runTrace(const Arguments& args) {
     options.backend = &tracer;
     options.memory = &budget;
     applyShadingArguments(o.shading, scene, options);
+    auto traceStart = std::chrono::steady_clock::now();
     RenderResult traced = renderScene(scene, options);
     printRenderWarnings("trace", scene, traced.counts);
+    if (verbose()) std::cerr << "rasterpipe trace: traced the frame in " << millisecondsSince(traceStart) << " ms\n";
     if (o.backend.backend != RasterBackendKind::Reference) {
         // The tracer steps through the reference back end; the frame the user asked about is
         // the other back end's, so check that it is the same frame, and say so.
@@ -151,9 +145,11 @@ int runTrace(const Arguments& args) {
         plain.lights = options.lights;
         plain.shading = options.shading;
         bool identical = renderScene(scene, plain).framebuffer.identicalTo(traced.framebuffer);
-        std::cerr << "rasterpipe trace: traced with the reference back end, which the tracer steps through; the "
-                  << rasterBackendName(o.backend.backend) << " back end renders this frame "
-                  << (identical ? "bit-identically (checked)" : "DIFFERENTLY (a bug: please report it)") << "\n";
+        if (!identical || !quiet()) {
+            std::cerr << "rasterpipe trace: traced with the reference back end, which the tracer steps through; the "
+                      << rasterBackendName(o.backend.backend) << " back end renders this frame "
+                      << (identical ? "bit-identically (checked)" : "DIFFERENTLY (a bug: please report it)") << "\n";
+        }
         if (!identical) return kExitInternalError;
     }
 
@@ -168,5 +164,7 @@ int runTrace(const Arguments& args) {
     else std::cout << report;
     return kExitSuccess;
 }
+
+}  // namespace
 
 }  // namespace rasterpipe::cli

@@ -1,22 +1,31 @@
-// One function per subcommand, each in its own file (command_<name>.cpp). `args` holds the
-// words after the subcommand's name. Each returns an exit code from exit_codes.hpp; an
-// InputError thrown out of a command is reported by main() with exit code 2.
+// One subcommand per file (command_<name>.cpp). Each defines its options on the CLI11
+// subcommand `command` (arguments.hpp has the shared ones) and returns the function that runs
+// it once the command line is parsed. A runner returns an exit code from exit_codes.hpp; an
+// InputError thrown out of it is reported by main() with exit code 2.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}
+
 namespace rasterpipe::cli {
 
-using Arguments = std::vector<std::string>;
+using CommandRunner = std::function<int()>;
 
-int runRender(const Arguments& args);   // command_render.cpp
-int runOrient(const Arguments& args);   // command_orient.cpp
-int runCompare(const Arguments& args);  // command_compare.cpp (runs in the OpenImageIO module)
-int runTrace(const Arguments& args);    // command_trace.cpp
-int runStages(const Arguments& args);   // command_stages.cpp
-int runBench(const Arguments& args);    // command_bench.cpp
-int runAnimate(const Arguments& args);  // command_animate.cpp
-int runDrift(const Arguments& args);    // command_drift.cpp
+CommandRunner defineRenderCommand(CLI::App& command);   // command_render.cpp
+CommandRunner defineOrientCommand(CLI::App& command);   // command_orient.cpp
+CommandRunner defineCompareCommand(CLI::App& command);  // command_compare.cpp (runs in the OpenImageIO module)
+CommandRunner defineTraceCommand(CLI::App& command);    // command_trace.cpp
+CommandRunner defineStagesCommand(CLI::App& command);   // command_stages.cpp
+CommandRunner defineBenchCommand(CLI::App& command);    // command_bench.cpp
+CommandRunner defineAnimateCommand(CLI::App& command);  // command_animate.cpp
+CommandRunner defineDriftCommand(CLI::App& command);    // command_drift.cpp
+
+// compare's words with idiff's one-dash spellings ("-fail") made CLI11's ("--fail").
+std::vector<std::string> withIdiffSpellings(std::vector<std::string> words);  // command_compare.cpp
 
 }  // namespace rasterpipe::cli

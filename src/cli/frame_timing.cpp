@@ -7,11 +7,11 @@
 
 namespace rasterpipe::cli {
 
-bool takeBenchArgument(ArgumentCursor& cursor, const std::string& word, BenchArguments& bench) {
-    if (cursor.takeSceneArgument(word, bench.scene)) return true;
-    if (word != "--frames") return false;
-    bench.frames = ArgumentCursor::parsePositiveInt(word, cursor.valueFor(word));
-    return true;
+void addBenchOptions(CLI::App& command, BenchArguments& bench) {
+    addSceneOptions(command, bench.scene);
+    addValueOption(command, "--frames", "N",
+                   "frames timed after the warm-up frame (default " + std::to_string(BenchArguments::kDefaultFrames) + ")",
+                   [&bench](const std::string& option, const std::string& text) { bench.frames = parsePositiveInt(option, text); });
 }
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {

@@ -27,9 +27,8 @@ struct BenchArguments {
     int frames = kDefaultFrames;   // timed, after the warm-up frame
 };
 
-// Takes `word` (and its value) into `bench` when it is one of BenchArguments' words; false for
-// any other option. Throws for a bad value.
-bool takeBenchArgument(ArgumentCursor& cursor, const std::string& word, BenchArguments& bench);
+// Adds BenchArguments' options (addSceneOptions and --frames N) to `command`.
+void addBenchOptions(CLI::App& command, BenchArguments& bench);
 
 // Milliseconds on the steady clock since `start`.
 double millisecondsSince(std::chrono::steady_clock::time_point start);

@@ -1,5 +1,5 @@
-// rasterpipe: the command-line tool. Dispatches to one function per subcommand and turns
-// the kinds of failure into the documented exit codes (exit_codes.hpp).
+// rasterpipe: the command-line tool. Parses the command line (command_line.hpp: CLI11), runs
+// the command and turns the kinds of failure into the documented exit codes (exit_codes.hpp).
 #include <malloc.h>
 
 #include <exception>
@@ -12,44 +12,10 @@
 #include <rasterpipe/io/interrupt.hpp>
 #include <rasterpipe/oiio/oiio_module.hpp>
 
-#include "commands.hpp"
+#include "command_line.hpp"
 #include "exit_codes.hpp"
 
 namespace {
-
-constexpr const char* kUsage = R"(usage: rasterpipe COMMAND [ARGS...]
-
-commands:
-  render SCENE -o OUT.png [--width W] [--height H] [--samples N] [--background #RRGGBB]
-         [--precision double|float] [--scene N] [--camera N|NAME]
-                         render a JSON scene or a glTF 2.0 file to a PNG
-  orient SPEC [--to REPR,...] [--json] | orient --batch
-                         convert an orientation between every representation
-  compare ACTUAL EXPECTED [--fail X] [--failpercent P] [--hardfail X] [--warn X]
-          [--warnpercent P] [--hardwarn X] [--minssim S] [--json] [--diff D.png]
-          [--side-by-side S.png]
-  compare --dir ACTUAL_DIR EXPECTED_DIR [--report R.html] [thresholds]
-                         compare images the way golden-image tests do (idiff's rules)
-  trace SCENE --pixel X,Y | --triangle MESH:PRIMITIVE:INDEX [--json]
-                         follow a pixel or a triangle through every pipeline stage
-  stages SCENE -o DIR [--force]
-                         write one picture per space of the pipeline
-  bench SCENE [--frames N] [--backend B] [--threads T]
-                         render a scene N times and print its frame times on one line
-  animate SCENE -o frames/%04d.png [--fps F] [--frames A:B | --duration S]
-          [--shard I/N] [--skip-existing]
-                         render an animation frame by frame (docs/distributed.md)
-  drift --csv OUT.csv --chart OUT.png [--steps N] [--delta DEG] [--precision float|double]
-                         accumulated round-off of incremental rotation, per update strategy
-  --version              print the version
-
-every command that loads a SCENE also takes --allow-outside PATH and --max-memory SIZE
-(docs/reliability.md)
-
-exit codes: 0 success, 1 images differ (compare), 2 bad input or usage (or over a limit),
-            3 internal error, 4 the OpenImageIO module (librasterpipe_oiio.so) is missing
-run 'rasterpipe COMMAND --help' for a command's options
-)";
 
 // glibc serves blocks of 128 KiB and more (up to 32 MiB, adaptively) with mmap and returns
 // them to the kernel when freed, so every frame's per-frame vectors (clip-space copies of a
@@ -71,30 +37,29 @@ int main(int argc, char** argv) {
     // SIGINT and SIGTERM remove the output file in flight and exit 130 / 143 (interrupt.hpp).
     rasterpipe::installInterruptHandlers();
     if (argc < 2) {
-        std::cerr << kUsage;
+        std::cerr << makeCommandLine().program->help();
         return kExitBadInput;
     }
     std::string command = argv[1];
-    Arguments args(argv + 2, argv + argc);
+    // Answered before the command line is built: --version stays as fast as a process can be.
+    if (command == "--version" || command == "version") {
+        std::cout << versionText();
+        return kExitSuccess;
+    }
     try {
-        if (command == "render") return runRender(args);
-        if (command == "orient") return runOrient(args);
-        if (command == "compare") return runCompare(args);
-        if (command == "trace") return runTrace(args);
-        if (command == "stages") return runStages(args);
-        if (command == "bench") return runBench(args);
-        if (command == "animate") return runAnimate(args);
-        if (command == "drift") return runDrift(args);
-        if (command == "--version" || command == "version") {
-            std::cout << "rasterpipe " << RASTERPIPE_VERSION << "\n";
+        const bool help = command == "--help" || command == "-h" || command == "help";
+        CommandLine line = makeCommandLine(help ? "" : command);
+        if (help) {
+            std::cout << line.program->help();
             return kExitSuccess;
         }
-        if (command == "--help" || command == "-h" || command == "help") {
-            std::cout << kUsage;
-            return kExitSuccess;
+        const Command* found = line.find(command);
+        if (found == nullptr) {
+            std::cerr << "rasterpipe: unknown command '" << command << "' (run 'rasterpipe --help' for the list)\n";
+            return kExitBadInput;
         }
-        std::cerr << "rasterpipe: unknown command '" << command << "'\n" << kUsage;
-        return kExitBadInput;
+        if (!parseCommandWords(line, *found, std::vector<std::string>(argv + 2, argv + argc))) return kExitSuccess;
+        return found->run();
     } catch (const rasterpipe::InputError& error) {
         std::cerr << "rasterpipe " << command << ": " << error.what() << "\n";
         return kExitBadInput;

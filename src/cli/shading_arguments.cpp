@@ -17,47 +17,63 @@ constexpr double kMaxExposureEv = 64;
 
 }  // namespace
 
-bool parseShadingOption(const std::string& word, ArgumentCursor& cursor, ShadingArguments& o) {
-    if (word == "--lights") {
-        const std::string& text = cursor.valueFor(word);
-        if (text == "file") o.lights = LightSelection::File;
-        else if (text == "default") o.lights = LightSelection::Default;
-        else if (text == "none") o.lights = LightSelection::None;
-        else throw InputError("", word, "expected file, default or none, got '" + text + "'");
-    } else if (word == "--shader") {
-        const std::string& text = cursor.valueFor(word);
-        if (text == "pbr") o.shader = ShadingModel::MetallicRoughness;
-        else if (text == "lambert") o.shader = ShadingModel::Lambert;
-        else if (text == "unlit") o.shader = ShadingModel::Unlit;
-        else throw InputError("", word, "expected pbr, lambert or unlit, got '" + text + "'");
-    } else if (word == "--environment") {
-        o.environmentPath = cursor.valueFor(word);
-    } else if (word == "--environment-intensity") {
-        double v = ArgumentCursor::parseDouble(word, cursor.valueFor(word));
-        if (!(v >= 0) || !std::isfinite(v)) throw InputError("", word, "must be a finite number ≥ 0");
-        o.environmentIntensity = static_cast<float>(v);
-    } else if (word == "--environment-rotation") {
-        o.environmentRotationDegrees = ArgumentCursor::parseDouble(word, cursor.valueFor(word));
-        if (!std::isfinite(o.environmentRotationDegrees)) throw InputError("", word, "must be a finite number of degrees");
-    } else if (word == "--environment-background") {
-        o.environmentBackground = true;
-    } else if (word == "--tone-mapping") {
-        const std::string& text = cursor.valueFor(word);
-        bool known = false;
-        for (ToneMapper m : {ToneMapper::None, ToneMapper::PbrNeutral, ToneMapper::Aces, ToneMapper::Agx}) {
-            if (text == toneMapperName(m)) {
-                o.toneMapping = m;
-                known = true;
-            }
-        }
-        if (!known) throw InputError("", word, "expected none, pbr-neutral, aces or agx, got '" + text + "'");
-    } else if (word == "--exposure") {
-        o.exposureEv = ArgumentCursor::parseDouble(word, cursor.valueFor(word));
-        if (!(std::abs(o.exposureEv) <= kMaxExposureEv)) throw InputError("", word, "must be within ±64 EV");
-    } else {
-        return false;
-    }
-    return true;
+void addShadingOptions(CLI::App& command, ShadingArguments& o) {
+    addValueOption(command, "--lights", "file|default|none",
+                   "file (default): the scene's lights, or the default lighting\n"
+                   "when it has none; default: the default lighting whatever the\n"
+                   "scene has (the studio environment for PBR materials); none: no\n"
+                   "light, only emission (docs/shading.md)",
+                   [&o](const std::string& option, const std::string& text) {
+                       if (text == "file") o.lights = LightSelection::File;
+                       else if (text == "default") o.lights = LightSelection::Default;
+                       else if (text == "none") o.lights = LightSelection::None;
+                       else throw InputError("", option, "expected file, default or none, got '" + text + "'");
+                   })
+        ->group(kShadingGroup);
+    addValueOption(command, "--shader", "pbr|lambert|unlit", "draw every material with this shader instead of its own",
+                   [&o](const std::string& option, const std::string& text) {
+                       if (text == "pbr") o.shader = ShadingModel::MetallicRoughness;
+                       else if (text == "lambert") o.shader = ShadingModel::Lambert;
+                       else if (text == "unlit") o.shader = ShadingModel::Unlit;
+                       else throw InputError("", option, "expected pbr, lambert or unlit, got '" + text + "'");
+                   })
+        ->group(kShadingGroup);
+    addValueOption(command, "--environment", "FILE.hdr|FILE.exr",
+                   "image-based lighting from an equirectangular image (linear)", o.environmentPath)
+        ->group(kShadingGroup);
+    addValueOption(command, "--environment-intensity", "X", "scale the environment's radiance (default 1)",
+                   [&o](const std::string& option, const std::string& text) {
+                       double v = parseDouble(option, text);
+                       if (!(v >= 0) || !std::isfinite(v)) throw InputError("", option, "must be a finite number ≥ 0");
+                       o.environmentIntensity = static_cast<float>(v);
+                   })
+        ->group(kShadingGroup);
+    addValueOption(command, "--environment-rotation", "DEG", "turn the environment about +Y (default 0)",
+                   [&o](const std::string& option, const std::string& text) {
+                       o.environmentRotationDegrees = parseDouble(option, text);
+                   })
+        ->group(kShadingGroup);
+    addFlag(command, "--environment-background", "draw the environment behind the scene", o.environmentBackground)
+        ->group(kShadingGroup);
+    addValueOption(command, "--tone-mapping", "none|pbr-neutral|aces|agx",
+                   "linear → display: none (default: the linear result, clamped),\n"
+                   "Khronos PBR Neutral, ACES (Hill's fit), AgX (minimal AgX)",
+                   [&o](const std::string& option, const std::string& text) {
+                       for (ToneMapper m : {ToneMapper::None, ToneMapper::PbrNeutral, ToneMapper::Aces, ToneMapper::Agx}) {
+                           if (text == toneMapperName(m)) {
+                               o.toneMapping = m;
+                               return;
+                           }
+                       }
+                       throw InputError("", option, "expected none, pbr-neutral, aces or agx, got '" + text + "'");
+                   })
+        ->group(kShadingGroup);
+    addValueOption(command, "--exposure", "EV", "scale linear colour by 2^EV before tone mapping (default 0)",
+                   [&o](const std::string& option, const std::string& text) {
+                       o.exposureEv = parseDouble(option, text);
+                       if (!(std::abs(o.exposureEv) <= kMaxExposureEv)) throw InputError("", option, "must be within ±64 EV");
+                   })
+        ->group(kShadingGroup);
 }
 
 void applyShadingArguments(const ShadingArguments& arguments, Scene& scene, RenderOptions& options) {

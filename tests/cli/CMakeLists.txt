@@ -31,3 +31,13 @@ foreach(script output_write_failures output_interrupted determinism)
   add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:rasterpipe> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${script} PROPERTIES LABELS cli)
 endforeach()
+
+# The command line (CLI11): --help, --version, --quiet/--verbose, bad command lines; and the
+# man page and bash completion generated from it (src/cli/manual_generator.cpp), installed.
+add_test(NAME cli.command_line
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/command_line.sh $<TARGET_FILE:rasterpipe> ${PROJECT_SOURCE_DIR}
+    ${PROJECT_VERSION} ${OpenImageIO_VERSION} ${TinyGLTF_VERSION})
+add_test(NAME cli.manual_and_completion
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/manual_and_completion.sh $<TARGET_FILE:rasterpipe>
+    ${PROJECT_BINARY_DIR}/src/cli/rasterpipe.1 ${PROJECT_BINARY_DIR}/src/cli/rasterpipe.bash ${PROJECT_BINARY_DIR})
+set_tests_properties(cli.command_line cli.manual_and_completion PROPERTIES LABELS cli)

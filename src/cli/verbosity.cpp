@@ -1,0 +1,10 @@
+#include "verbosity.hpp"
+
+namespace rasterpipe::cli {
+
+Verbosity& verbosity() {
+    static Verbosity setting;
+    return setting;
+}
+
+}  // namespace rasterpipe::cli
