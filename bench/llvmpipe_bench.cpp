@@ -74,13 +74,11 @@ void defineOptions(CLI::App& app, Options& o) {
     cli::addBenchOptions(app, o.bench);
     cli::addThreadsOption(app, "llvmpipe's rasterizer threads (LP_NUM_THREADS; default: one per core)",
                           [&o](int threads) { o.threads = threads; });
-    cli::addValueOption(app, "--color-format", "rgba8|srgb8|float", "the colour buffer",
-                        [&o](const std::string& option, const std::string& text) {
-                            if (text == "srgb8") o.format = gl_reference::ColorFormat::Srgb8;
-                            else if (text == "rgba8") o.format = gl_reference::ColorFormat::Rgba8;
-                            else if (text == "float") o.format = gl_reference::ColorFormat::Float;
-                            else throw InputError("", option, "expected srgb8, rgba8 or float, got '" + text + "'");
-                        });
+    cli::addChoiceOption<gl_reference::ColorFormat>(app, "--color-format", "the colour buffer",
+                                                    {{"srgb8", gl_reference::ColorFormat::Srgb8},
+                                                     {"rgba8", gl_reference::ColorFormat::Rgba8},
+                                                     {"float", gl_reference::ColorFormat::Float}},
+                                                    [&o](gl_reference::ColorFormat format) { o.format = format; });
     cli::addValueOption(app, "-o,--output", "FILE.png", "write the last frame (single-sampled only)", o.outputPath);
 }
 

@@ -143,45 +143,36 @@ void addThreadsOption(CLI::App& command, const std::string& description, std::fu
 }
 
 void addBackendOptions(CLI::App& command, BackendOptions& options) {
-    addValueOption(command, "--backend", "tiled|reference",
-                   "the rasterizer: tiled (default) bins triangles into tiles and\n"
-                   "rasterizes them in parallel; reference walks each triangle's\n"
-                   "bounding box, one at a time: the definition the tiled one is\n"
-                   "checked against (docs/performance.md)",
-                   [&options](const std::string& option, const std::string& text) {
-                       if (auto kind = parseRasterBackendName(text)) options.backend = *kind;
-                       else throw InputError("", option, "expected reference or tiled, got '" + text + "'");
-                   })
+    addChoiceOption<RasterBackendKind>(command, "--backend",
+                                       "the rasterizer: tiled (default) bins triangles into tiles and\n"
+                                       "rasterizes them in parallel; reference walks each triangle's\n"
+                                       "bounding box, one at a time: the definition the tiled one is\n"
+                                       "checked against (docs/performance.md)",
+                                       {{"reference", RasterBackendKind::Reference}, {"tiled", RasterBackendKind::Tiled}},
+                                       [&options](RasterBackendKind kind) { options.backend = kind; })
         ->group(kBackendGroup);
     addThreadsOption(command, "use at most N threads (1.." + std::to_string(kMaxThreads) + "; default: every core)",
                      [&options](int threads) { options.threads = threads; });
-    addValueOption(command, "--hidden-surface-removal", "on|off",
-                   "tiled: shade only the fragments of opaque draws that stay\n"
-                   "visible (default on; the picture is the same either way, off\n"
-                   "measures shading every fragment, docs/performance.md)",
-                   [&options](const std::string& option, const std::string& text) {
-                       if (text != "on" && text != "off") throw InputError("", option, "expected on or off, got '" + text + "'");
-                       options.hideSurfaces = text == "on";
-                   })
+    addChoiceOption<bool>(command, "--hidden-surface-removal",
+                          "tiled: shade only the fragments of opaque draws that stay\n"
+                          "visible (default on; the picture is the same either way, off\n"
+                          "measures shading every fragment, docs/performance.md)",
+                          {{"on", true}, {"off", false}}, [&options](bool on) { options.hideSurfaces = on; })
         ->group(kBackendGroup);
 }
 
 void addTextureLodOption(CLI::App& command, TextureLodRule& rule) {
-    addValueOption(command, "--texture-lod", "llvmpipe|quad|pixel",
-                   "how a texture's level of detail is chosen: llvmpipe (default)\n"
-                   "once per 2x2 pixel quad with Mesa llvmpipe's log2 approximation,\n"
-                   "so that --samples 1 renders match llvmpipe pixel for pixel; quad\n"
-                   "the same with an exact log2, as GPUs do; pixel by the GL formula\n"
-                   "from each pixel's own derivatives (docs/scene-format.md)",
-                   [&rule](const std::string& option, const std::string& text) {
-                       for (TextureLodRule r : {TextureLodRule::PerPixel, TextureLodRule::PerQuad, TextureLodRule::Llvmpipe}) {
-                           if (text == textureLodRuleName(r)) {
-                               rule = r;
-                               return;
-                           }
-                       }
-                       throw InputError("", option, "expected pixel, quad or llvmpipe, got '" + text + "'");
-                   });
+    std::vector<std::pair<std::string, TextureLodRule>> rules;
+    for (TextureLodRule r : {TextureLodRule::PerPixel, TextureLodRule::PerQuad, TextureLodRule::Llvmpipe}) {
+        rules.emplace_back(textureLodRuleName(r), r);
+    }
+    addChoiceOption<TextureLodRule>(command, "--texture-lod",
+                                    "how a texture's level of detail is chosen: llvmpipe (default)\n"
+                                    "once per 2x2 pixel quad with Mesa llvmpipe's log2 approximation,\n"
+                                    "so that --samples 1 renders match llvmpipe pixel for pixel; quad\n"
+                                    "the same with an exact log2, as GPUs do; pixel by the GL formula\n"
+                                    "from each pixel's own derivatives (docs/scene-format.md)",
+                                    std::move(rules), [&rule](TextureLodRule r) { rule = r; });
 }
 
 MemoryBudget makeMemoryBudget(const std::optional<std::uint64_t>& maxMemory) {

@@ -16,10 +16,13 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include <rasterpipe/gltf/gltf_scene.hpp>
+#include <rasterpipe/io/input_error.hpp>
 #include <rasterpipe/io/memory_budget.hpp>
 #include <rasterpipe/raster/backend_factory.hpp>
 #include <rasterpipe/scene/scene_file.hpp>
@@ -48,6 +51,27 @@ CLI::Option* addValueOption(CLI::App& command, const std::string& names, const s
                             const std::string& description, std::string& target);
 CLI::Option* addValueOption(CLI::App& command, const std::string& names, const std::string& valueName,
                             const std::string& description, std::optional<std::string>& target);
+
+// An option whose value is one of a fixed list of words: shown as "a|b|c" in the help (and
+// offered by the completion), refused otherwise with "expected a, b or c, got 'x'". `take`
+// receives the value that goes with the word.
+template <typename Value>
+CLI::Option* addChoiceOption(CLI::App& command, const std::string& names, const std::string& description,
+                             std::vector<std::pair<std::string, Value>> choices, std::function<void(Value)> take) {
+    std::string typeName, expected;
+    for (std::size_t i = 0; i < choices.size(); ++i) {
+        typeName += (i == 0 ? "" : "|") + choices[i].first;
+        expected += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i].first;
+    }
+    return addValueOption(command, names, typeName, description,
+                          [choices = std::move(choices), take = std::move(take), expected](const std::string& option,
+                                                                                          const std::string& text) {
+                              for (const auto& [word, value] : choices) {
+                                  if (word == text) return take(value);
+                              }
+                              throw InputError("", option, "expected " + expected + ", got '" + text + "'");
+                          });
+}
 
 // A flag without a value.
 CLI::Option* addFlag(CLI::App& command, const std::string& names, const std::string& description, bool& target);

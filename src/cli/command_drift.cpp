@@ -86,11 +86,8 @@ CommandRunner defineDriftCommand(CLI::App& command) {
                            throw InputError("", option, "must be non-zero and at most 180 degrees");
                        }
                    });
-    addValueOption(command, "--precision", "float|double", "the arithmetic (default float, where the drift shows soonest)",
-                   [o](const std::string& option, const std::string& text) {
-                       if (text != "float" && text != "double") throw InputError("", option, "expected float or double, got '" + text + "'");
-                       o->useFloat = text == "float";
-                   });
+    addChoiceOption<bool>(command, "--precision", "the arithmetic (default float, where the drift shows soonest)",
+                          {{"float", true}, {"double", false}}, [o](bool useFloat) { o->useFloat = useFloat; });
     return [&command, o] { return runDrift(command, *o); };
 }
 

@@ -67,14 +67,12 @@ CommandRunner defineRenderCommand(CLI::App& command) {
                        o->background = parseHexColor(text);
                        if (!o->background) throw InputError("", option, "expected #RRGGBB or #RRGGBBAA, got '" + text + "'");
                    });
-    addValueOption(command, "--precision", "double|float",
-                   "double (default) composes transforms and eye-space positions in\n"
-                   "double; float rounds world positions to float, to show the\n"
-                   "single-precision jitter of scenes far from the origin",
-                   [o](const std::string& option, const std::string& text) {
-                       if (text != "double" && text != "float") throw InputError("", option, "expected double or float, got '" + text + "'");
-                       o->precision = text == "float" ? Precision::Float : Precision::Double;
-                   });
+    addChoiceOption<Precision>(command, "--precision",
+                               "double (default) composes transforms and eye-space positions in\n"
+                               "double; float rounds world positions to float, to show the\n"
+                               "single-precision jitter of scenes far from the origin",
+                               {{"double", Precision::Double}, {"float", Precision::Float}},
+                               [o](Precision precision) { o->precision = precision; });
     addTextureLodOption(command, o->textureLod);
     addShadingOptions(command, o->shading);
     addBackendOptions(command, o->backend);

@@ -18,25 +18,17 @@ constexpr double kMaxExposureEv = 64;
 }  // namespace
 
 void addShadingOptions(CLI::App& command, ShadingArguments& o) {
-    addValueOption(command, "--lights", "file|default|none",
-                   "file (default): the scene's lights, or the default lighting\n"
-                   "when it has none; default: the default lighting whatever the\n"
-                   "scene has (the studio environment for PBR materials); none: no\n"
-                   "light, only emission (docs/shading.md)",
-                   [&o](const std::string& option, const std::string& text) {
-                       if (text == "file") o.lights = LightSelection::File;
-                       else if (text == "default") o.lights = LightSelection::Default;
-                       else if (text == "none") o.lights = LightSelection::None;
-                       else throw InputError("", option, "expected file, default or none, got '" + text + "'");
-                   })
+    addChoiceOption<LightSelection>(command, "--lights",
+                                    "file (default): the scene's lights, or the default lighting\n"
+                                    "when it has none; default: the default lighting whatever the\n"
+                                    "scene has (the studio environment for PBR materials); none: no\n"
+                                    "light, only emission (docs/shading.md)",
+                                    {{"file", LightSelection::File}, {"default", LightSelection::Default}, {"none", LightSelection::None}},
+                                    [&o](LightSelection lights) { o.lights = lights; })
         ->group(kShadingGroup);
-    addValueOption(command, "--shader", "pbr|lambert|unlit", "draw every material with this shader instead of its own",
-                   [&o](const std::string& option, const std::string& text) {
-                       if (text == "pbr") o.shader = ShadingModel::MetallicRoughness;
-                       else if (text == "lambert") o.shader = ShadingModel::Lambert;
-                       else if (text == "unlit") o.shader = ShadingModel::Unlit;
-                       else throw InputError("", option, "expected pbr, lambert or unlit, got '" + text + "'");
-                   })
+    addChoiceOption<ShadingModel>(command, "--shader", "draw every material with this shader instead of its own",
+                                  {{"pbr", ShadingModel::MetallicRoughness}, {"lambert", ShadingModel::Lambert}, {"unlit", ShadingModel::Unlit}},
+                                  [&o](ShadingModel shader) { o.shader = shader; })
         ->group(kShadingGroup);
     addValueOption(command, "--environment", "FILE.hdr|FILE.exr",
                    "image-based lighting from an equirectangular image (linear)", o.environmentPath)
@@ -55,18 +47,14 @@ void addShadingOptions(CLI::App& command, ShadingArguments& o) {
         ->group(kShadingGroup);
     addFlag(command, "--environment-background", "draw the environment behind the scene", o.environmentBackground)
         ->group(kShadingGroup);
-    addValueOption(command, "--tone-mapping", "none|pbr-neutral|aces|agx",
-                   "linear → display: none (default: the linear result, clamped),\n"
-                   "Khronos PBR Neutral, ACES (Hill's fit), AgX (minimal AgX)",
-                   [&o](const std::string& option, const std::string& text) {
-                       for (ToneMapper m : {ToneMapper::None, ToneMapper::PbrNeutral, ToneMapper::Aces, ToneMapper::Agx}) {
-                           if (text == toneMapperName(m)) {
-                               o.toneMapping = m;
-                               return;
-                           }
-                       }
-                       throw InputError("", option, "expected none, pbr-neutral, aces or agx, got '" + text + "'");
-                   })
+    std::vector<std::pair<std::string, ToneMapper>> mappers;
+    for (ToneMapper m : {ToneMapper::None, ToneMapper::PbrNeutral, ToneMapper::Aces, ToneMapper::Agx}) {
+        mappers.emplace_back(toneMapperName(m), m);
+    }
+    addChoiceOption<ToneMapper>(command, "--tone-mapping",
+                                "linear → display: none (default: the linear result, clamped),\n"
+                                "Khronos PBR Neutral, ACES (Hill's fit), AgX (minimal AgX)",
+                                std::move(mappers), [&o](ToneMapper m) { o.toneMapping = m; })
         ->group(kShadingGroup);
     addValueOption(command, "--exposure", "EV", "scale linear colour by 2^EV before tone mapping (default 0)",
                    [&o](const std::string& option, const std::string& text) {
