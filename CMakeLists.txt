@@ -18,21 +18,9 @@ option(RASTERPIPE_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs cla
 
 # Every dependency comes from a Debian 12 package; nothing is vendored or downloaded.
 find_package(OpenImageIO REQUIRED)
-# Debian 12's OpenImageIO config names /usr/include/opencv4 among its include directories,
-# which exists only when libopencv-dev is installed (we do not need it): CMake refuses an
-# imported target with a missing include directory, so drop the ones that do not exist.
-foreach(property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
-  get_target_property(directories OpenImageIO::OpenImageIO ${property})
-  if(directories)
-    set(existing "")
-    foreach(directory IN LISTS directories)
-      if(EXISTS "${directory}")
-        list(APPEND existing "${directory}")
-      endif()
-    endforeach()
-    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${property} "${existing}")
-  endif()
-endforeach()
+# Debian 12's OpenImageIO config names an include directory that may not exist (opencv4).
+include(${PROJECT_SOURCE_DIR}/cmake/DropMissingIncludeDirectories.cmake)
+rasterpipe_drop_missing_include_directories(OpenImageIO::OpenImageIO)
 find_package(PNG REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -58,7 +46,10 @@ add_compile_options(-ffp-contract=off)
 
 # Header-only math: vectors, matrices, the basic TMs.
 add_library(rasterpipe_math INTERFACE)
-target_include_directories(rasterpipe_math INTERFACE ${PROJECT_SOURCE_DIR}/include)
+include(GNUInstallDirs)
+# Installed, the headers are under <prefix>/include (packaging/CMakeLists.txt).
+target_include_directories(rasterpipe_math INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(rasterpipe_math INTERFACE cxx_std_20)
 
 if(RASTERPIPE_BUILD_FUZZERS)
@@ -67,6 +58,9 @@ if(RASTERPIPE_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
+# Everything installed without a component of its own is the tool (the `rasterpipe` Debian
+# package); headers, libraries and the package config are `development` (packaging/).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME runtime)
 add_subdirectory(src)
 # OpenGL ES on Mesa's llvmpipe: the outside reference of the differential tests and of the
 # benchmark comparator (built only when EGL and GLES are found).
@@ -82,3 +76,5 @@ if(RASTERPIPE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 add_subdirectory(fuzz)
+# cmake --install and cpack: the libraries, headers, package config, desktop files.
+add_subdirectory(packaging)

@@ -1,7 +1,7 @@
 # The verdict rule, without OpenImageIO: the `rasterpipe` executable checks compare's
 # thresholds while parsing its command line, before it loads the OpenImageIO module.
 add_library(rasterpipe_thresholds STATIC thresholds.cpp)
-target_include_directories(rasterpipe_thresholds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../../include)
+target_include_directories(rasterpipe_thresholds PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(rasterpipe_thresholds PUBLIC rasterpipe_io PRIVATE rasterpipe_warnings)
 
 # rasterpipe_compare: golden-image comparison (rasterpipe compare, tools/update-golden). It
@@ -18,7 +18,7 @@ add_library(rasterpipe_compare STATIC
   summary.cpp
   folder_comparison.cpp
   html_report.cpp)
-target_include_directories(rasterpipe_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../../include)
+target_include_directories(rasterpipe_compare PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 # OpenImageIO's ImageBuf appears in the public headers; the atomic writer and InputError too.
 # nlohmann_json is public because the JSON output (summary.hpp) is tested by parsing it.
 target_link_libraries(rasterpipe_compare

@@ -10,7 +10,7 @@ add_library(rasterpipe_debug STATIC
   line_chart.cpp
   stage_recorder.cpp
   stage_pictures.cpp)
-target_include_directories(rasterpipe_debug PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(rasterpipe_debug PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(rasterpipe_debug
   PUBLIC rasterpipe_math rasterpipe_pipeline rasterpipe_scene rasterpipe_gltf rasterpipe_image
   PRIVATE nlohmann_json::nlohmann_json rasterpipe_warnings)

@@ -6,7 +6,7 @@
 include(GNUInstallDirs)
 file(RELATIVE_PATH oiio_module_relative_dir "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}/rasterpipe")
 add_library(rasterpipe_oiio_loader STATIC oiio_module_loader.cpp)
-target_include_directories(rasterpipe_oiio_loader PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(rasterpipe_oiio_loader PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_compile_definitions(rasterpipe_oiio_loader PRIVATE
   RASTERPIPE_VERSION="${PROJECT_VERSION}" RASTERPIPE_OIIO_MODULE_RELATIVE_DIR="${oiio_module_relative_dir}")
 target_link_libraries(rasterpipe_oiio_loader PUBLIC rasterpipe_math PRIVATE ${CMAKE_DL_LIBS} rasterpipe_warnings)

@@ -36,5 +36,6 @@ add_library(rasterpipe_pipeline STATIC
   ${PROJECT_SOURCE_DIR}/shaders-cpu/punctual_light.cpp
   ${PROJECT_SOURCE_DIR}/shaders-cpu/surface_normal.cpp
   ${PROJECT_SOURCE_DIR}/shaders-cpu/pbr_shader.cpp)
-target_include_directories(rasterpipe_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
+# The source root, for the shaders-cpu/ headers; not installed (no public header includes them).
+target_include_directories(rasterpipe_pipeline PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(rasterpipe_pipeline PUBLIC rasterpipe_math rasterpipe_image rasterpipe_parallel rasterpipe_io PRIVATE rasterpipe_warnings hwy::hwy)
