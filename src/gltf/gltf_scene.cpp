@@ -12,6 +12,7 @@
 
 #include <rasterpipe/io/input_error.hpp>
 #include <rasterpipe/math/transforms.hpp>
+#include <rasterpipe/scene/world_bounds.hpp>
 
 #include "gltf_animator.hpp"
 #include "gltf_document_checks.hpp"
@@ -338,22 +339,10 @@ GltfContent loadGltfContent(const std::filesystem::path& path, std::optional<int
 
 Camera frameBoundingSphere(const std::vector<MeshInstance>& instances, double aspect) {
     // The sphere around the world-space bounding box of every vertex.
-    Vec3d lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
-    Vec3d hi = -lo;
-    bool any = false;
-    for (const MeshInstance& instance : instances) {
-        if (!instance.mesh) continue;
-        for (const ObjectSpaceVertex& v : instance.mesh->vertices) {
-            Vec3d p = transformPoint(instance.modelToWorld, v.position);
-            for (int a = 0; a < 3; ++a) {
-                lo[a] = std::min(lo[a], p[a]);
-                hi[a] = std::max(hi[a], p[a]);
-            }
-            any = true;
-        }
-    }
-    Vec3d centre = any ? (lo + hi) * 0.5 : Vec3d{0, 0, 0};
-    double radius = any ? length(hi - lo) * 0.5 : 1.0;
+    WorldBounds bounds = worldBounds(instances);
+    bool any = !bounds.empty();
+    Vec3d centre = any ? bounds.centre() : Vec3d{0, 0, 0};
+    double radius = any ? length(bounds.hi - bounds.lo) * 0.5 : 1.0;
     if (!(radius > 0)) radius = 1.0;
     Camera camera;
     camera.kind = ProjectionKind::Perspective;

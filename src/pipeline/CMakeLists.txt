@@ -26,6 +26,7 @@ add_library(rasterpipe_pipeline STATIC
   ${PROJECT_SOURCE_DIR}/src/raster/tiled_backend.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/backend_factory.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/camera.cpp
+  ${PROJECT_SOURCE_DIR}/src/scene/world_bounds.cpp
   ${PROJECT_SOURCE_DIR}/src/scene/texture_sampling.cpp
   ${PROJECT_SOURCE_DIR}/shaders-cpu/base_color.cpp
   ${PROJECT_SOURCE_DIR}/shaders-cpu/unlit_shader.cpp
