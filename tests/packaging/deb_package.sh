@@ -20,22 +20,9 @@ set -u
 build_dir=$1
 source_dir=$2
 version=$3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
-ok() { echo "ok   $*"; }
-check() {  # check NAME COMMAND...
-  local name=$1
-  shift
-  if "$@"; then ok "$name"; else fail "$name"; fi
-}
+source "$(dirname "$0")/check_support.sh"
 
-if ! (cd "$work" && cpack -G DEB --config "$build_dir/CPackConfig.cmake" -B "$work/out") > "$work/cpack.log" 2>&1; then
-  tail -30 "$work/cpack.log"
-  echo "FAIL cpack -G DEB"
-  exit 1
-fi
+make_debs "$build_dir"
 tool=$work/out/rasterpipe_${version}_amd64.deb
 dev=$work/out/rasterpipe-dev_${version}_amd64.deb
 check "cpack made $(basename "$tool")" test -f "$tool"
@@ -110,5 +97,4 @@ else
   fail "apt-get install --simulate ./$(basename "$tool")"
 fi
 
-[ "$failures" -eq 0 ] && echo "deb_package: all checks passed" || echo "deb_package: $failures failed"
-[ "$failures" -eq 0 ]
+finish deb_package

@@ -12,15 +12,7 @@ set -u
 source_dir=$1
 thumbnailer=$source_dir/packaging/rasterpipe.thumbnailer
 mime_xml=$source_dir/packaging/rasterpipe-mime.xml
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
-check() {  # check NAME COMMAND...: ok when COMMAND succeeds
-  local name=$1
-  shift
-  if "$@"; then echo "ok   $name"; else fail "$name"; fi
-}
+source "$(dirname "$0")/check_support.sh"
 
 # ---- The thumbnailer entry -------------------------------------------------------------
 groups=$(grep -c '^\[' "$thumbnailer")
@@ -68,5 +60,4 @@ PY
 check "subclass: model/gltf+json is a kind of application/json" \
   grep -qx "model/gltf+json application/json" "$work/mime/subclasses"
 
-[ "$failures" -eq 0 ] && echo "desktop_files: all checks passed" || echo "desktop_files: $failures failed"
-[ "$failures" -eq 0 ]
+finish desktop_files

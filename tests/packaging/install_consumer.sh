@@ -9,11 +9,7 @@
 set -u
 build_dir=$1
 source_dir=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
-ok() { echo "ok   $*"; }
+source "$(dirname "$0")/check_support.sh"
 
 prefix=$work/prefix
 if ! cmake --install "$build_dir" --prefix "$prefix" > "$work/install.log" 2>&1; then
@@ -79,5 +75,4 @@ else
   fail "COMPONENTS bogus failed without saying why"
 fi
 
-[ "$failures" -eq 0 ] && echo "install_consumer: all checks passed" || echo "install_consumer: $failures failed"
-[ "$failures" -eq 0 ]
+finish install_consumer

@@ -3,6 +3,8 @@
 // under test: where a world point lands in NDC, where the camera is and looks.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <memory>
 
 #include <rasterpipe/math/mat4.hpp>
@@ -21,6 +23,15 @@ struct Projected {
 inline Projected project(const Camera& camera, double aspect, Vec3d world) {
     Vec4d clip = camera.projection(aspect) * (camera.worldToEye() * Vec4d{world.x, world.y, world.z, 1});
     return {Vec3d{clip.x / clip.w, clip.y / clip.w, clip.z / clip.w}, clip.w};
+}
+
+// Directions and positions computed from unit vectors and sin/cos: round-off only.
+inline constexpr double kVectorTolerance = 1e-12;
+
+inline void expectVectorNear(Vec3d actual, Vec3d expected, double tolerance = kVectorTolerance) {
+    EXPECT_NEAR(actual.x, expected.x, tolerance);
+    EXPECT_NEAR(actual.y, expected.y, tolerance);
+    EXPECT_NEAR(actual.z, expected.z, tolerance);
 }
 
 inline Vec3d positionOf(const Camera& camera) {

@@ -21,14 +21,8 @@ using rasterpipe::testing::viewUpOf;
 
 namespace {
 
-// Directions and positions computed from unit vectors and sin/cos: round-off only.
-constexpr double kTolerance = 1e-12;
-
-void expectVectorNear(Vec3d actual, Vec3d expected, double tolerance = kTolerance) {
-    EXPECT_NEAR(actual.x, expected.x, tolerance);
-    EXPECT_NEAR(actual.y, expected.y, tolerance);
-    EXPECT_NEAR(actual.z, expected.z, tolerance);
-}
+constexpr double kTolerance = rasterpipe::testing::kVectorTolerance;
+using rasterpipe::testing::expectVectorNear;
 
 // A scene whose camera sits at (0, 0, 10) looking down −z at a unit box about the origin.
 Scene sceneWithCamera() {

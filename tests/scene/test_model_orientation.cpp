@@ -15,13 +15,7 @@ using namespace rasterpipe;
 
 namespace {
 
-constexpr double kTolerance = 1e-12;
-
-void expectVectorNear(Vec3d actual, Vec3d expected, double tolerance = kTolerance) {
-    EXPECT_NEAR(actual.x, expected.x, tolerance);
-    EXPECT_NEAR(actual.y, expected.y, tolerance);
-    EXPECT_NEAR(actual.z, expected.z, tolerance);
-}
+using rasterpipe::testing::expectVectorNear;
 
 // Two instances: a triangle near (10, 0, 0) and one near (14, 2, 0); bounds x ∈ [9, 15],
 // y ∈ [−1, 3], z ∈ [0, 0] with the vertices below, centre (12, 1, 0).
