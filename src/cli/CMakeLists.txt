@@ -1,6 +1,6 @@
 # What the tool shares with the llvmpipe comparator (bench/llvmpipe_bench.cpp): the shared
 # options on CLI11 and the benchmark frame loop with its one-line report.
-add_library(rasterpipe_cli_support STATIC arguments.cpp frame_timing.cpp shading_arguments.cpp verbosity.cpp)
+add_library(rasterpipe_cli_support STATIC arguments.cpp camera_arguments.cpp frame_timing.cpp shading_arguments.cpp verbosity.cpp)
 target_include_directories(rasterpipe_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rasterpipe_cli_support PUBLIC rasterpipe_scene rasterpipe_pipeline rasterpipe_io rasterpipe_image
   rasterpipe_oiio_loader CLI11::CLI11

@@ -23,6 +23,7 @@
 #include <rasterpipe/scene/scene_file.hpp>
 
 #include "arguments.hpp"
+#include "camera_arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "scene_warnings.hpp"
@@ -55,6 +56,7 @@ constexpr double kMaxFps = 1000;
 
 struct AnimateOptions {
     SceneArguments scene;
+    CameraArguments camera;
     BackendOptions backend;
     ShadingArguments shading;
     std::string output;
@@ -132,6 +134,7 @@ CommandRunner defineAnimateCommand(CLI::App& command) {
     addFlag(command, "--skip-existing", "leave frames whose file already exists (resume a pre-empted run)", o->skipExisting)
         ->group("Frames");
     addSceneOptions(command, o->scene);
+    addCameraOptions(command, o->camera);
     addShadingOptions(command, o->shading);
     addBackendOptions(command, o->backend);
     return [&command, o] { return runAnimate(command, *o); };
@@ -162,6 +165,8 @@ int runAnimate(const CLI::App& command, AnimateOptions& o) {
     o.scene.gltf.input.memory = &budget;
     Scene scene = loadSceneFile(o.scene.path, o.scene.gltf, o.scene.size, o.scene.animation);
     printSceneWarnings("animate", scene);
+    // Worked out once on the scene as loaded, applied to every frame's pose (camera_arguments.hpp).
+    const CameraSetup cameraSetup(o.camera, scene);
     const double end = scene.animation ? scene.animation->endTime() : 0.0;
     FrameRange range = o.frames ? *o.frames : o.duration ? frameRangeForDuration(*o.duration, o.fps) : defaultFrameRange(end, o.fps);
     Shard shard;
@@ -201,6 +206,7 @@ int runAnimate(const CLI::App& command, AnimateOptions& o) {
         }
         Scene posed = scene;
         if (posed.animation) posed.animation->pose(posed, static_cast<double>(frame) / o.fps);
+        cameraSetup.apply(posed);
         auto frameStart = std::chrono::steady_clock::now();
         RenderResult result = renderScene(posed, renderOptions);
         if (verbose()) std::cerr << "rasterpipe animate: frame " << frame << " rendered in " << millisecondsSince(frameStart) << " ms\n";

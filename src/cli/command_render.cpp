@@ -20,6 +20,7 @@
 #include <rasterpipe/scene/scene_file.hpp>
 
 #include "arguments.hpp"
+#include "camera_arguments.hpp"
 #include "frame_statistics.hpp"
 #include "shading_arguments.hpp"
 #include "commands.hpp"
@@ -43,6 +44,7 @@ error, 4 the OpenImageIO module is missing (README.md, "Exit codes"))";
 
 struct RenderCommandOptions {
     SceneArguments scene;
+    CameraArguments camera;
     std::string outputPath;
     std::optional<Vec4f> background;
     Precision precision = Precision::Double;
@@ -62,6 +64,7 @@ CommandRunner defineRenderCommand(CLI::App& command) {
     addValueOption(command, "-o,--output", "OUT.png", "the image to write (written atomically: no partial file, ever)",
                    o->outputPath);
     addSceneOptions(command, o->scene);
+    addCameraOptions(command, o->camera);
     addValueOption(command, "--background", "COLOR", "#RRGGBB or #RRGGBBAA (sRGB); with alpha < FF the PNG has alpha",
                    [o](const std::string& option, const std::string& text) {
                        o->background = parseHexColor(text);
@@ -104,6 +107,7 @@ int runRender(const CLI::App& command, RenderCommandOptions& o) {
     o.scene.gltf.input.memory = &budget;
     Scene scene = loadSceneFile(scenePath, o.scene.gltf, o.scene.size, o.scene.animation);
     printSceneWarnings("render", scene);
+    CameraSetup(o.camera, scene).apply(scene);
     if (o.background) scene.background = srgbToLinear(*o.background);
 
     ThreadLimit threadLimit(o.backend.threads);

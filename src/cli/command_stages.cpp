@@ -29,6 +29,7 @@
 #include <rasterpipe/scene/scene_file.hpp>
 
 #include "arguments.hpp"
+#include "camera_arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "frame_timing.hpp"
@@ -65,6 +66,7 @@ constexpr int kDefaultMaxHeight = 300;
 
 struct StagesOptions {
     SceneArguments scene;
+    CameraArguments camera;
     std::string outputDir;
     BackendOptions backend;
     bool force = false;
@@ -115,6 +117,7 @@ CommandRunner defineStagesCommand(CLI::App& command) {
             "DIR/stages.json is one it wrote; other files are never touched)",
             o->force);
     addSceneOptions(command, o->scene);
+    addCameraOptions(command, o->camera);
     addBackendOptions(command, o->backend);
     return [&command, o] { return runStages(command, *o); };
 }
@@ -147,6 +150,7 @@ int runStages(const CLI::App& command, StagesOptions& o) {
     scene.width = *width;
     scene.height = *height;
     if (o.scene.size.samples) scene.samples = *o.scene.size.samples;
+    CameraSetup(o.camera, scene).apply(scene);
 
     ThreadLimit threadLimit(o.backend.threads);
     debug::StageRecorder recorder;

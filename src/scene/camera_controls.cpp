@@ -143,8 +143,13 @@ void applyCameraControls(Scene& scene, const CameraControls& controls) {
     if (controls.orthographic) kind = ProjectionKind::Orthographic;
 
     if (controls.azimuthDegrees) {
-        // vtkCamera::Azimuth: about the view-up, through the focal point.
-        direction = normalize(rotationAxisAngle3(up, checkedAngle(controls.azimuthDegrees, "--camera-azimuth")) * direction);
+        // vtkCamera::Azimuth: about the view-up as set, through the focal point. A scene's
+        // camera has no view-up as set, only its (maybe pitched) y axis: the up axis stands
+        // in for it, so that a level horizon stays level.
+        Vec3d axis = lookAt ? up : upAxisVector(controls.up.value_or(UpAxis::PlusY));
+        Mat3d turn = rotationAxisAngle3(axis, checkedAngle(controls.azimuthDegrees, "--camera-azimuth"));
+        direction = normalize(turn * direction);
+        up = orthogonalizedViewUp(turn * up, direction);
     }
     if (controls.elevationDegrees) {
         // vtkCamera::Elevation: about −(direction × up) = up × direction, the camera's −x.

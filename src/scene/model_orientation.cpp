@@ -11,22 +11,27 @@
 
 namespace rasterpipe {
 
-void orientModel(Scene& scene, const Mat3d& rotation) {
-    const WorldBounds bounds = worldBounds(scene.instances);
-    if (bounds.empty()) return;
-    const Vec3d centre = bounds.centre();
-    const Mat4d turn = translate(centre) * Mat4d::fromMat3(rotation) * translate(-centre);
-    for (MeshInstance& instance : scene.instances) instance.modelToWorld = turn * instance.modelToWorld;
-}
-
-void orientModel(Scene& scene, std::string_view spec) {
-    Mat3d rotation;
+Mat3d parseOrientSpec(std::string_view spec) {
     try {
-        rotation = parseOrientationSpec(spec);
+        return parseOrientationSpec(spec);
     } catch (const InputError& error) {
         throw InputError("", "--orient", error.problem());
     }
-    orientModel(scene, rotation);
 }
+
+Mat4d turnAboutBoundsCentre(const Scene& scene, const Mat3d& rotation) {
+    const WorldBounds bounds = worldBounds(scene.instances);
+    if (bounds.empty()) return Mat4d::identity();
+    const Vec3d centre = bounds.centre();
+    return translate(centre) * Mat4d::fromMat3(rotation) * translate(-centre);
+}
+
+void turnModel(Scene& scene, const Mat4d& turn) {
+    for (MeshInstance& instance : scene.instances) instance.modelToWorld = turn * instance.modelToWorld;
+}
+
+void orientModel(Scene& scene, const Mat3d& rotation) { turnModel(scene, turnAboutBoundsCentre(scene, rotation)); }
+
+void orientModel(Scene& scene, std::string_view spec) { orientModel(scene, parseOrientSpec(spec)); }
 
 }  // namespace rasterpipe

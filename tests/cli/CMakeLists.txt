@@ -41,3 +41,7 @@ add_test(NAME cli.manual_and_completion
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/manual_and_completion.sh $<TARGET_FILE:rasterpipe>
     ${PROJECT_BINARY_DIR}/src/cli/rasterpipe.1 ${PROJECT_BINARY_DIR}/src/cli/rasterpipe.bash ${PROJECT_BINARY_DIR})
 set_tests_properties(cli.command_line cli.manual_and_completion PROPERTIES LABELS cli)
+# --camera-* , --up and --orient (src/cli/camera_arguments.hpp) on render, stages and animate.
+add_test(NAME cli.camera_options
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/camera_options.sh $<TARGET_FILE:rasterpipe> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.camera_options PROPERTIES LABELS cli)

@@ -91,6 +91,18 @@ TEST(CameraControls, AzimuthTurnsAboutTheViewUpThroughTheFocalPoint) {
     expectVectorNear(viewUpOf(scene.camera), {0, 1, 0});
 }
 
+TEST(CameraControls, AzimuthOfAPitchedSceneCameraKeepsTheHorizonLevel) {
+    // A scene camera at (0, 4, 10) looking at the origin (pitched down): after azimuth 90 about
+    // +Y it sits at (10, 4, 0), and its right axis is still horizontal.
+    Scene scene = sceneWithCamera();
+    scene.camera.cameraToWorld = lookAtCameraToWorld(Vec3d{0, 4, 10}, Vec3d{0, 0, 0}, Vec3d{0, 1, 0});
+    CameraControls controls;
+    controls.azimuthDegrees = 90;
+    applyCameraControls(scene, controls);
+    expectVectorNear(positionOf(scene.camera), {10, 4, 0}, 1e-11);
+    EXPECT_NEAR(scene.camera.cameraToWorld.m[1][0], 0, kTolerance);  // right axis's y
+}
+
 TEST(CameraControls, ElevationRaisesTheCameraAboutItsRightAxis) {
     // Elevation θ from +Z about −x: position (0, 10 sin θ, 10 cos θ), still aimed at the origin.
     Scene scene = sceneWithCamera();

@@ -17,6 +17,8 @@
 //      OrthogonalizeViewUp); parallel to it is an error;
 //   2. azimuth: the position turns about the view-up through the focal point, by the
 //      right-hand rule (vtkCamera::Azimuth: +90° from the front (+Z) moves the camera to +X);
+//      starting from the scene's camera, about the up axis (+Y unless --up) instead, as the
+//      view-up VTK would have been given, so that a pitched camera's horizon stays level;
 //   3. elevation: the position and the view-up turn about view-up × view direction through the
 //      focal point (vtkCamera::Elevation's axis, the camera's −x: positive elevation raises the
 //      camera). Up to ±90° this is VTK's Elevation followed by OrthogonalizeViewUp; VTK's is

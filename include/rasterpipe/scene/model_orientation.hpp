@@ -14,17 +14,26 @@
 #include <string_view>
 
 #include <rasterpipe/math/mat3.hpp>
+#include <rasterpipe/math/mat4.hpp>
 
 namespace rasterpipe {
 
 struct Scene;  // scene.hpp
 
-// Turns every mesh instance of `scene` by `rotation` (a rotation matrix) about the centre of
-// the instances' bounds. Nothing happens to a scene without geometry.
-void orientModel(Scene& scene, const Mat3d& rotation);
-
-// The same for a SPEC such as "euler-zyx:30,0,0" (degrees for angles). Throws
+// The rotation of an --orient SPEC such as "euler-zyx:30,0,0" (degrees for angles). Throws
 // InputError("", "--orient", problem) for a SPEC that orientation/spec.hpp refuses.
+Mat3d parseOrientSpec(std::string_view spec);
+
+// T(c) · R · T(−c), c the centre of the instances' bounds (the identity for a scene without
+// geometry): computed on one pose, it can turn every pose of an animation the same way.
+Mat4d turnAboutBoundsCentre(const Scene& scene, const Mat3d& rotation);
+// Every instance's model TM M becomes turn · M.
+void turnModel(Scene& scene, const Mat4d& turn);
+
+// Both at once: turns every mesh instance of `scene` by `rotation` about the centre of the
+// instances' bounds.
+void orientModel(Scene& scene, const Mat3d& rotation);
+// The same for a SPEC (parseOrientSpec).
 void orientModel(Scene& scene, std::string_view spec);
 
 }  // namespace rasterpipe
