@@ -9,6 +9,7 @@
 # No container is needed: chroot in a private mount namespace (unshare) with its own /proc,
 # which the module loader reads (/proc/self/exe).
 #
+# Runs one at a time per machine (flock on the cache's lock file).
 # Cost: the minimal root is about 200 MB and took 179 s to make on the development machine
 # (2 cores, loaded); installing the package into it downloads ~250 packages (139 s). Both are
 # cached under RASTERPIPE_PACKAGING_CACHE (default /var/cache/rasterpipe-packaging): the root as
@@ -42,8 +43,15 @@ mirror=$(awk '/^URIs:/ {print $2; exit}' /etc/apt/sources.list.d/*.sources 2>/de
 [ -n "$mirror" ] || mirror=$(awk '$1 == "deb" {print $2; exit}' /etc/apt/sources.list 2>/dev/null)
 [ -n "$mirror" ] || { echo "FAIL no Debian archive in /etc/apt/sources.list{,.d}"; exit 1; }
 
-# The clean root, from the cache when it is younger than a week.
+# One run at a time on a machine (several checkouts may run their suites at once): the cache,
+# and apt's lock in its archive folder, are shared. A second run waits here.
 mkdir -p "$cache/archives/partial"
+exec 9> "$cache/lock"
+start=$(date +%s)
+flock 9
+[ "$(seconds "$start")" -lt 2 ] || ok "waited $(seconds "$start") s for another run to finish with the cache"
+
+# The clean root, from the cache when it is younger than a week.
 tarball=$cache/bookworm-minbase.tar
 root=$work/root
 start=$(date +%s)

@@ -6,8 +6,8 @@
 #     need (found here independently of dpkg-shlibdeps: readelf's NEEDED entries, resolved
 #     with ldconfig, their owners with dpkg -S); the -dev package's Depends the development
 #     packages that its CMake config finds;
-#   - their contents: the executable, the OpenImageIO module, the desktop files; the headers,
-#     static libraries and package config;
+#   - their contents: the executable, the OpenImageIO module, the man page, the bash
+#     completion, the desktop files; the headers, static libraries and package config;
 #   - the tool's package, unpacked (dpkg-deb -x) into an empty folder, runs from there: render
 #     and compare (which loads the module from the unpacked lib/rasterpipe);
 #   - apt-get install --simulate ./rasterpipe_VERSION_amd64.deb resolves its Depends against
@@ -70,6 +70,7 @@ check "rasterpipe-dev: Depends on the development packages its CMake config find
 dpkg-deb --contents "$tool" | awk '{print $NF}' > "$work/tool.contents"
 dpkg-deb --contents "$dev" | awk '{print $NF}' > "$work/dev.contents"
 for f in ./usr/bin/rasterpipe ./usr/lib/rasterpipe/librasterpipe_oiio.so \
+  ./usr/share/man/man1/rasterpipe.1 ./usr/share/bash-completion/completions/rasterpipe \
   ./usr/share/thumbnailers/rasterpipe.thumbnailer ./usr/share/mime/packages/rasterpipe.xml; do
   check "rasterpipe contains $f" grep -qx -- "$f" "$work/tool.contents"
 done

@@ -21,6 +21,7 @@ fi
 for f in bin/rasterpipe lib/rasterpipe/librasterpipe_oiio.so lib/cmake/rasterpipe/rasterpipeConfig.cmake \
   lib/cmake/rasterpipe/rasterpipeConfigVersion.cmake lib/cmake/rasterpipe/rasterpipeTargets.cmake \
   lib/librasterpipe_scene.a lib/librasterpipe_pipeline.a \
+  share/man/man1/rasterpipe.1 share/bash-completion/completions/rasterpipe \
   share/thumbnailers/rasterpipe.thumbnailer share/mime/packages/rasterpipe.xml; do
   [ -e "$prefix/$f" ] && ok "installed $f" || fail "not installed: $f"
 done
