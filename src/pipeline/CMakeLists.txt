@@ -15,6 +15,7 @@ add_library(rasterpipe_pipeline STATIC
   front_end_choice.cpp
   render_memory.cpp
   frame_lighting.cpp
+  frame_shaders.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/sample_pattern.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/triangle_setup.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/fragment_batch.cpp
@@ -36,7 +37,21 @@ add_library(rasterpipe_pipeline STATIC
   ${PROJECT_SOURCE_DIR}/shaders-cpu/lambert_shader.cpp
   ${PROJECT_SOURCE_DIR}/shaders-cpu/punctual_light.cpp
   ${PROJECT_SOURCE_DIR}/shaders-cpu/surface_normal.cpp
-  ${PROJECT_SOURCE_DIR}/shaders-cpu/pbr_shader.cpp)
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/pbr_shader.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/triangle_barycentrics.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/classic_lighting.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/flat_shader.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/gouraud_shader.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/blinn_phong_shader.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/debug_views.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/normals_view.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/depth_view.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/uv_view.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/wireframe_view.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/overdraw_view.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/clipped_view.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/mip_level_view.cpp
+  ${PROJECT_SOURCE_DIR}/shaders-cpu/facing_view.cpp)
 # The source root, for the shaders-cpu/ headers; not installed (no public header includes them).
 target_include_directories(rasterpipe_pipeline PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(rasterpipe_pipeline PUBLIC rasterpipe_math rasterpipe_image rasterpipe_parallel rasterpipe_io PRIVATE rasterpipe_warnings hwy::hwy)

@@ -166,6 +166,7 @@ void FusedFrontEnd::assembleTriangles(const ObjectSpaceMesh& mesh, const Viewpor
                 t.mirrored = mirrored;
                 t.frontFacing = fate == kFateDrawnFront;
                 t.primitiveIndex = static_cast<std::uint32_t>(i);
+                t.planesCut = 0;  // inside every plane: drawn whole
             }
         }
     });

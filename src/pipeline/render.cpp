@@ -21,12 +21,10 @@
 #include <rasterpipe/parallel/parallel_for.hpp>
 
 #include "frame_lighting.hpp"
+#include "frame_shaders.hpp"
 #include "front_end_choice.hpp"
 #include "fused_front_end.hpp"
 #include "triangle_stages.hpp"
-#include "shaders-cpu/lambert_shader.hpp"
-#include "shaders-cpu/pbr_shader.hpp"
-#include "shaders-cpu/unlit_shader.hpp"
 
 namespace rasterpipe {
 
@@ -161,16 +159,19 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
         ownBackend = makeRasterBackend(options.backendKind);
         backend = ownBackend.get();
     }
-    RenderResult result{Framebuffer(scene.width, scene.height, scene.samples, scene.background), {}, {}};
+    RenderResult result{
+        Framebuffer(scene.width, scene.height, scene.samples, viewClearColor(options.view, scene.background)), {}, {}};
 
     const Viewport viewport{scene.width, scene.height};
     const Mat4d worldToEye = scene.camera.worldToEye();
     const Mat4d eyeToClip = scene.camera.projection(static_cast<double>(scene.width) / scene.height);
     bool metallicRoughnessDrawn = false;
     for (const MeshInstance& instance : scene.instances)
-        metallicRoughnessDrawn |= options.shading.value_or(instance.material.shading) == ShadingModel::MetallicRoughness;
+        metallicRoughnessDrawn |= shadingModelOf(instance.material, options) == ShadingModel::MetallicRoughness;
+    metallicRoughnessDrawn &= viewShowsShading(options.view);
     const FrameLighting lighting = lightFrame(scene, options.lights, worldToEye, metallicRoughnessDrawn);
-    if (scene.environmentBackground && scene.environment && options.lights != LightSelection::None) {
+    if (scene.environmentBackground && scene.environment && options.lights != LightSelection::None &&
+        options.view != DebugView::Overdraw) {
         drawEnvironmentBackground(*scene.environment, scene.camera, worldToEye, eyeToClip, result.framebuffer);
     }
 
@@ -199,9 +200,8 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
     // A frame lets the back end hold opaque draws back and shade only what stays visible
     // (raster_backend.hpp); the shaders must then live until endFrame. With an observer every
     // draw completes before the next, so what it sees between draws is the framebuffer so far.
-    std::deque<UnlitShader> unlitShaders;
-    std::deque<LambertShader> lambertShaders;
-    std::deque<MetallicRoughnessShader> metallicRoughnessShaders;
+    FrameShaders shaders(lighting, scene.camera.kind == ProjectionKind::Orthographic, options.shading, options.view,
+                         options.rawView);
     const bool asFrame = !observer && options.hideSurfaces;
     const bool stepwise = runsStepwiseFrontEnd(options);
     FusedFrontEnd fused;
@@ -211,19 +211,14 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
     for (const MeshInstance* instance : order) {
         const Material& material = instance->material;
         DrawState state;
-        switch (options.shading.value_or(material.shading)) {
-            case ShadingModel::Unlit: state.shader = &unlitShaders.emplace_back(material); break;
-            case ShadingModel::Lambert: state.shader = &lambertShaders.emplace_back(material, lighting.lambertLights); break;
-            case ShadingModel::MetallicRoughness:
-                state.shader = &metallicRoughnessShaders.emplace_back(material, lighting.metallicRoughness);
-                break;
-        }
+        state.shader = &shaders.shaderFor(material);
         state.textureLod = options.textureLod;
         state.measureTimes = options.measureTimes;
         if (material.alphaMode == AlphaMode::Blend) {
             state.blend = BlendMode::AlphaOver;
             state.depthWrite = false;
         }
+        applyViewToDrawState(options.view, state);
         if (observer) observer->onInstanceBegin(static_cast<std::size_t>(instance - scene.instances.data()), *instance);
         const ObjectSpaceMesh& mesh = *instance->mesh;
         auto stageStart = StageClock::now();
@@ -264,6 +259,7 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
         if (observer) observer->onInstanceEnd(static_cast<std::size_t>(instance - scene.instances.data()));
     }
     if (asFrame) result.counts.raster += backend->endFrame(result.framebuffer);
+    if (!options.rawView) finishView(options.view, result.framebuffer, scene.background);
     if (observer) observer->onFrameEnd(result.framebuffer);
     return result;
 }

@@ -41,6 +41,7 @@ void runTriangleStages(std::uint32_t primitiveIndex, const ClipSpaceTriangle& tr
         t.mirrored = mirrored;
         t.faceNormal = faceNormal;
         t.primitiveIndex = primitiveIndex;
+        t.planesCut = clipped.planesCut;
         Facing facing = classifyFacing(t);
         t.frontFacing = facing == Facing::Front;
         bool culled = cullBackFace(facing, doubleSided);

@@ -114,6 +114,7 @@ void beginFragmentBatch(FragmentBatch& batch, const ScreenTriangle& triangle, Te
     batch.textureLod = rule;
     batch.frontFacing = triangle.frontFacing;
     batch.faceNormal = triangle.faceNormal;
+    batch.triangle = &triangle;
 }
 
 void appendFragmentQuad(FragmentBatch& batch, int quadX, int quadY, std::uint32_t liveLanes) {
@@ -139,6 +140,7 @@ void setSingleFragment(FragmentBatch& batch, int x, int y, const Varyings& varyi
     batch.textureLod = rule;
     batch.frontFacing = true;
     batch.faceNormal = faceNormal;
+    batch.triangle = nullptr;
     for (int lane = 0; lane < kQuadLanes; ++lane) {
         for (int slot = 0; slot < kVaryingCount; ++slot)
             batch.varyings[slot][lane] = varyings.values[static_cast<std::size_t>(slot)];

@@ -97,6 +97,14 @@ int nearestMipLevel(double lambda, double rhoSquared, TextureLodRule rule) {
     return (static_cast<int>((bits >> 23) & 0xffu) - 126) >> 1;
 }
 
+// Scale factor ρ (OpenGL §8.14.1, eq. 8.8): the larger footprint of one pixel step, in texels
+// of `base`; kept squared (ρ² = max(|∂uv/∂x|², |∂uv/∂y|²)) so that no square root is taken.
+double footprintRhoSquared(const TextureLevel& base, Vec2f duvdx, Vec2f duvdy) {
+    double ax = static_cast<double>(duvdx.x) * base.width, ay = static_cast<double>(duvdx.y) * base.height;
+    double bx = static_cast<double>(duvdy.x) * base.width, by = static_cast<double>(duvdy.y) * base.height;
+    return std::max(ax * ax + ay * ay, bx * bx + by * by);
+}
+
 }  // namespace
 
 const char* textureLodRuleName(TextureLodRule rule) {
@@ -114,6 +122,11 @@ double textureLevelOfDetail(double rhoSquared, TextureLodRule rule) {
     return 0.5 * std::log2(rhoSquared);  // λ = log2 ρ (eq. 8.6)
 }
 
+double textureLevelOfDetailAt(const TextureBinding& binding, Vec2f duvdx, Vec2f duvdy, TextureLodRule rule) {
+    if (!binding.texture || binding.texture->levels.empty()) return -1.0;
+    return textureLevelOfDetail(footprintRhoSquared(binding.texture->levels[0], duvdx, duvdy), rule);
+}
+
 Vec2f applyTextureTransform(const TextureTransform& transform, Vec2f uv, bool withOffset) {
     if (!transform.present) return uv;
     float c = std::cos(transform.rotation), s = std::sin(transform.rotation);
@@ -128,11 +141,7 @@ Vec4f sampleTexture(const TextureBinding& binding, Vec2f uv, Vec2f duvdx, Vec2f 
     const Texture& texture = *binding.texture;
     const TextureSampler& sampler = binding.sampler;
     const TextureLevel& base = texture.levels[0];
-    // Scale factor ρ (OpenGL §8.14.1, eq. 8.8): the larger footprint of one pixel step, in
-    // texels; kept squared (ρ² = max(|∂uv/∂x|², |∂uv/∂y|²)) so that no square root is taken.
-    double ax = static_cast<double>(duvdx.x) * base.width, ay = static_cast<double>(duvdx.y) * base.height;
-    double bx = static_cast<double>(duvdy.x) * base.width, by = static_cast<double>(duvdy.y) * base.height;
-    double rhoSquared = std::max(ax * ax + ay * ay, bx * bx + by * by);
+    const double rhoSquared = footprintRhoSquared(base, duvdx, duvdy);
     double lambda = textureLevelOfDetail(rhoSquared, rule);
     if (lambda <= 0) {
         return sampleLevel(base, uv, sampler.magFilter != TextureFilter::Nearest, sampler);

@@ -22,6 +22,9 @@ struct ScreenTriangle {
     bool mirrored = false;     // the mesh's model TM has negative determinant
     bool frontFacing = true;   // set by back-face culling (classifyFacing)
     std::uint32_t primitiveIndex = 0;  // which triangle of the mesh it came from
+    // Bit i: frustum plane i cut the triangle this piece came from (ClippedPolygon::planesCut),
+    // for the `clipped` view (shaders-cpu/clipped_view.cpp); 0 for a triangle drawn whole.
+    std::uint8_t planesCut = 0;
 };
 
 ClipSpaceTriangle assembleClipSpaceTriangle(const ClipSpaceMesh& mesh, const std::vector<std::uint32_t>& indices,

@@ -17,6 +17,7 @@
 
 #include <rasterpipe/image/framebuffer.hpp>
 #include <rasterpipe/pipeline/object_to_world.hpp>
+#include <rasterpipe/pipeline/shader_choice.hpp>
 #include <rasterpipe/raster/backend_factory.hpp>
 #include <rasterpipe/raster/raster_backend.hpp>
 #include <rasterpipe/scene/scene.hpp>
@@ -57,6 +58,11 @@ struct RenderOptions {
     const MemoryBudget* memory = nullptr;
     LightSelection lights = LightSelection::File;
     std::optional<ShadingModel> shading;  // every material drawn by this shader when set (--shader)
+    // A debug view instead of the lit colour (--shader NAME, shader_choice.hpp; docs/shading.md).
+    std::optional<DebugView> view;
+    // The view's quantity as the shader wrote it, without its finishing step: the depth view's
+    // distances instead of its grey ramp (the depth AOV), the overdraw view's counts in red.
+    bool rawView = false;
 };
 
 // What happened to the triangles of a frame, stage by stage (`--stats`).

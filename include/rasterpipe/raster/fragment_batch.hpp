@@ -21,6 +21,8 @@
 
 namespace rasterpipe {
 
+struct ScreenTriangle;  // pipeline/primitive_assembly.hpp
+
 inline constexpr int kQuadLanes = 4;
 inline constexpr int kMaxBatchQuads = 4;
 inline constexpr int kMaxBatchLanes = kQuadLanes * kMaxBatchQuads;  // 16 floats: one AVX-512 register
@@ -65,6 +67,11 @@ struct FragmentBatch {
     TextureLodRule textureLod = kDefaultTextureLodRule;
     bool frontFacing = true;
     Vec3f faceNormal;                  // eye space, out of the front face
+    // The triangle the batch's fragments belong to (its screen vertices with their varyings,
+    // planesCut, primitiveIndex), for shaders that need more of it than frontFacing and
+    // faceNormal: the wireframe's barycentrics, Gouraud's vertex lighting, the clipped view.
+    // Null for lines and points (setSingleFragment). Valid only during the shade call.
+    const ScreenTriangle* triangle = nullptr;
     alignas(64) float varyings[kVaryingCount][kMaxBatchLanes];
     alignas(64) float texcoordDerivatives[kTexcoordDerivativeCount][kMaxBatchLanes];
 

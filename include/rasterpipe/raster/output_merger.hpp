@@ -38,6 +38,8 @@ inline void writeSamples(Framebuffer& target, int x, int y, std::uint32_t mask, 
             float a = color.w;
             dst = Vec4f{color.x * a + dst.x * (1 - a), color.y * a + dst.y * (1 - a), color.z * a + dst.z * (1 - a),
                         a + dst.w * (1 - a)};
+        } else if (state.blend == BlendMode::Add) {
+            dst = dst + color;
         } else {
             dst = color;
         }

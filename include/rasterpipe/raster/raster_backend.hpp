@@ -25,6 +25,7 @@ namespace rasterpipe {
 enum class BlendMode {
     Replace,    // opaque and alpha-masked materials
     AlphaOver,  // straight-alpha "over": dst = src·a + dst·(1 − a)
+    Add,        // dst = dst + src, every channel: the overdraw view counts fragments with it
 };
 
 struct DrawState {

@@ -24,8 +24,11 @@ enum class AlphaMode { Opaque, Mask, Blend };
 //   (shaders-cpu/pbr_shader.hpp, docs/shading.md);
 // - Lambert: the older diffuse-only shader, colour = base × Σ E·max(0, N·L) + emission (no
 //   1/π), the default of JSON primitives ("shading": "lambert");
-// - Unlit: the base colour exactly (KHR_materials_unlit, "shading": "unlit").
-enum class ShadingModel { MetallicRoughness, Lambert, Unlit };
+// - Unlit: the base colour exactly (KHR_materials_unlit, "shading": "unlit");
+// - Flat, Gouraud, BlinnPhong: the classic models of shaders-cpu/classic_shaders.hpp (one
+//   Blinn-Phong lighting per face, per vertex interpolated, per pixel), chosen only by
+//   --shader (docs/shading.md).
+enum class ShadingModel { MetallicRoughness, Lambert, Unlit, Flat, Gouraud, BlinnPhong };
 
 struct Material {
     std::string name;
@@ -49,12 +52,15 @@ struct Material {
     bool unlit() const { return shading == ShadingModel::Unlit; }
 };
 
-// "pbr", "lambert", "unlit": the model's name in JSON scenes, traces and messages.
+// "pbr", "lambert", "unlit", "flat", "gouraud", "blinn-phong": the model's name in JSON scenes, traces and messages.
 constexpr const char* shadingModelName(ShadingModel model) {
     switch (model) {
         case ShadingModel::MetallicRoughness: return "pbr";
         case ShadingModel::Lambert: return "lambert";
         case ShadingModel::Unlit: return "unlit";
+        case ShadingModel::Flat: return "flat";
+        case ShadingModel::Gouraud: return "gouraud";
+        case ShadingModel::BlinnPhong: return "blinn-phong";
     }
     return "?";
 }

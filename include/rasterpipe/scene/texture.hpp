@@ -91,4 +91,9 @@ Vec4f sampleTexture(const TextureBinding& binding, Vec2f uv, Vec2f duvdx, Vec2f 
 // λ by `rule` from the squared footprint lengths in texels, ρ² (exposed for the tests).
 double textureLevelOfDetail(double rhoSquared, TextureLodRule rule);
 
+// λ that sampleTexture computes for `binding` with these derivatives (−1: magnified, or no
+// texture), before any clamping to the texture's levels (the mip-level view shows it).
+double textureLevelOfDetailAt(const TextureBinding& binding, Vec2f duvdx, Vec2f duvdy,
+                              TextureLodRule rule = kDefaultTextureLodRule);
+
 }  // namespace rasterpipe
