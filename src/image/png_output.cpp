@@ -21,4 +21,12 @@ void writeSrgb8Image(const std::filesystem::path& path, const Srgb8Image& image)
     }
 }
 
+void writeImage(const std::filesystem::path& path, const LinearImage& image, const ImageEncoding& encoding) {
+    if (encoding.format == SampleFormat::Unorm8) {
+        writeSrgb8Image(path, encodeToSrgb8(image, encoding.alpha));
+        return;
+    }
+    oiioModule(encoding.linear() ? "to write OpenEXR images" : "to write 16-bit images").writeImage(path, image, encoding);
+}
+
 }  // namespace rasterpipe

@@ -1,5 +1,6 @@
 #include <rasterpipe/oiio/oiio_image_writer.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <string_view>
@@ -9,6 +10,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <rasterpipe/io/atomic_output.hpp>
+#include <rasterpipe/image/srgb.hpp>
 #include <rasterpipe/io/input_error.hpp>
 
 namespace rasterpipe {
@@ -25,43 +27,82 @@ OIIO::ImageSpec specFor(const Srgb8Image& image) {
     return spec;
 }
 
-}  // namespace
-
-void writeSrgb8ImageWithOiio(const std::filesystem::path& path, const Srgb8Image& image) {
+// Writes `pixels` (of `pixelType`, spec.nchannels per pixel) in the format `path` names,
+// atomically. OpenImageIO's writers do not report a failed write to their file (a full disk
+// gives a truncated file and success). PNG and JPEG are encoded into memory and written by
+// writeBytesToFile, which checks every write. Not every writer that claims "ioproxy" can use
+// one (the TIFF writer produced a file without its ImageLength field), so the others write
+// their file and it is read back whole.
+void writeWithOiio(const std::filesystem::path& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc pixelType,
+                   const void* pixels) {
     writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
         auto out = OIIO::ImageOutput::create(temporary.string());
         if (!out) throw InputError(path.string(), "", "cannot write this image format: " + OIIO::geterror());
-        const OIIO::ImageSpec spec = specFor(image);
-        // OpenImageIO's writers do not report a failed write to their file (a full disk gives
-        // a truncated file and success). PNG and JPEG are encoded into memory and written by
-        // writeBytesToFile, which checks every write. Not every writer that claims "ioproxy"
-        // can use one (the TIFF writer produced a file without its ImageLength field), so the
-        // others write their file and it is read back whole.
         const std::string format = out->format_name();
         if ((format == "png" || format == "jpeg") && out->supports("ioproxy")) {
             std::vector<unsigned char> bytes;
             OIIO::Filesystem::IOVecOutput memory(bytes);
             out->set_ioproxy(&memory);
-            if (!out->open(temporary.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, image.bytes.data()) ||
-                !out->close()) {
+            if (!out->open(temporary.string(), spec) || !out->write_image(pixelType, pixels) || !out->close()) {
                 throw InputError(path.string(), "", "cannot write the image: " + out->geterror());
             }
             writeBytesToFile(temporary, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path);
             return;
         }
-        // The others write the file themselves; it is read back whole, so that a truncated
-        // file is an error rather than renamed into place.
-        if (!out->open(temporary.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, image.bytes.data()) ||
-            !out->close()) {
+        if (!out->open(temporary.string(), spec) || !out->write_image(pixelType, pixels) || !out->close()) {
             throw InputError(path.string(), "", "cannot write the image: " + out->geterror());
         }
         auto in = OIIO::ImageInput::open(temporary.string());
-        std::vector<unsigned char> check(image.bytes.size());
-        if (!in || !in->read_image(0, 0, 0, image.channels, OIIO::TypeDesc::UINT8, check.data())) {
+        std::vector<float> check(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+        if (!in || !in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, check.data())) {
             throw InputError(path.string(), "", "cannot write the image: the file written does not read back whole (" +
                                                     (in ? in->geterror() : OIIO::geterror()) + ")");
         }
     });
+}
+
+OIIO::TypeDesc storedType(SampleFormat format) {
+    switch (format) {
+        case SampleFormat::Unorm8: return OIIO::TypeDesc::UINT8;
+        case SampleFormat::Unorm16: return OIIO::TypeDesc::UINT16;
+        case SampleFormat::Half: return OIIO::TypeDesc::HALF;
+        case SampleFormat::Float: return OIIO::TypeDesc::FLOAT;
+    }
+    return OIIO::TypeDesc::UINT8;
+}
+
+}  // namespace
+
+void writeSrgb8ImageWithOiio(const std::filesystem::path& path, const Srgb8Image& image) {
+    writeWithOiio(path, specFor(image), OIIO::TypeDesc::UINT8, image.bytes.data());
+}
+
+void writeImageWithOiio(const std::filesystem::path& path, const LinearImage& image, const ImageEncoding& encoding) {
+    const int channels = encoding.alpha ? 4 : 3;
+    OIIO::ImageSpec spec(image.width, image.height, channels, storedType(encoding.format));
+    spec.attribute("Software", "rasterpipe");
+    std::vector<float> values(static_cast<std::size_t>(image.width) * image.height * channels);
+    if (encoding.linear()) {
+        spec.attribute("oiio:ColorSpace", "Linear");
+        for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+            const Vec4f& p = image.pixels[i];
+            // OpenEXR stores colour premultiplied by alpha; without alpha the colour as is.
+            const float a = encoding.alpha ? p.w : 1.0f;
+            for (int c = 0; c < 3; ++c) values[i * channels + c] = p[static_cast<std::size_t>(c)] * a;
+            if (encoding.alpha) values[i * channels + 3] = p.w;
+        }
+    } else {
+        spec.attribute("oiio:ColorSpace", "sRGB");
+        spec.attribute("oiio:UnassociatedAlpha", 1);  // straight alpha, as PNG stores it
+        for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+            const Vec4f& p = image.pixels[i];
+            // OpenImageIO converts float to UINT16 as round(v · 65535) of the clamped value.
+            for (int c = 0; c < 3; ++c)
+                values[i * channels + c] = static_cast<float>(encodeSrgb(std::clamp(p[static_cast<std::size_t>(c)], 0.0f, 1.0f)));
+            if (encoding.alpha) values[i * channels + 3] = std::clamp(p.w, 0.0f, 1.0f);
+        }
+    }
+    writeWithOiio(path, spec, OIIO::TypeDesc::FLOAT, values.data());
 }
 
 void writeSrgb8AnimationWithOiio(const std::filesystem::path& path, const std::vector<Srgb8Image>& frames,

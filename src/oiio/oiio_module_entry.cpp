@@ -21,6 +21,11 @@ public:
         writeSrgb8ImageWithOiio(path, image);
     }
 
+    void writeImage(const std::filesystem::path& path, const LinearImage& image,
+                    const ImageEncoding& encoding) const override {
+        writeImageWithOiio(path, image, encoding);
+    }
+
     void writeSrgb8Animation(const std::filesystem::path& path, const std::vector<Srgb8Image>& frames,
                              double framesPerSecond) const override {
         writeSrgb8AnimationWithOiio(path, frames, framesPerSecond);
@@ -44,7 +49,7 @@ public:
 }  // namespace rasterpipe
 
 // Its name is kOiioModuleEntryPoint; oiio_module.map exports it and nothing else.
-extern "C" [[gnu::visibility("default")]] const rasterpipe::OiioModule* rasterpipe_oiio_module_v2() {
+extern "C" [[gnu::visibility("default")]] const rasterpipe::OiioModule* rasterpipe_oiio_module_v3() {
     static const rasterpipe::OiioModuleImplementation module;
     // The module writes its outputs (compare's pictures, non-PNG images) with its own copy of
     // writeFileAtomically and its registry of temporary files: chain its interrupt handler

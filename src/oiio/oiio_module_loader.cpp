@@ -9,7 +9,7 @@
 // Defined by oiio_module_entry.cpp. A program that links that code in (the unit tests, the
 // benchmarks) gets it directly; in the `rasterpipe` executable, which must not link
 // OpenImageIO, this weak reference stays null and the module is loaded with dlopen.
-extern "C" [[gnu::weak]] const rasterpipe::OiioModule* rasterpipe_oiio_module_v2();
+extern "C" [[gnu::weak]] const rasterpipe::OiioModule* rasterpipe_oiio_module_v3();
 
 namespace rasterpipe {
 
@@ -37,7 +37,7 @@ std::vector<std::filesystem::path> candidatePaths(std::string& problem) {
 }
 
 LoadedModule loadModule() {
-    if (rasterpipe_oiio_module_v2) return {rasterpipe_oiio_module_v2(), ""};
+    if (rasterpipe_oiio_module_v3) return {rasterpipe_oiio_module_v3(), ""};
     LoadedModule loaded;
     std::vector<std::filesystem::path> candidates = candidatePaths(loaded.problem);
     if (candidates.empty()) return loaded;

@@ -16,6 +16,7 @@ add_library(rasterpipe_pipeline STATIC
   render_memory.cpp
   frame_lighting.cpp
   frame_shaders.cpp
+  aov.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/sample_pattern.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/triangle_setup.cpp
   ${PROJECT_SOURCE_DIR}/src/raster/fragment_batch.cpp

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <rasterpipe/image/srgb.hpp>
+#include <rasterpipe/pipeline/aov.hpp>
 
 #include "shading_test_support.hpp"
 
@@ -202,6 +203,32 @@ TEST_P(DebugViews, WireframeDrawsTheEdgesOverTheShading) {
     EXPECT_NEAR(image.at(75, 100).x, 0.375f, 1e-5);  // 1e-5: the barycentrics' rounding
     EXPECT_EQ(image.at(76, 100).x, 1.0f);
     EXPECT_EQ(image.at(85, 90).x, 1.0f);
+}
+
+// The AOVs for an OpenEXR file: a square at z = 1 seen from z = 10 has depth 9 (scene units),
+// normal (0, 0, 1) and its base colour as albedo, lit or not; where nothing was drawn all
+// three are transparent black. For a PNG the depth is the view's ramp (the only surface is
+// the nearest: white). The files sit next to the main one.
+TEST_P(DebugViews, AovsHoldDepthNormalAndAlbedo) {
+    Scene s = orthographicScene(kSize, kHalf);
+    s.instances.push_back(square(1, {0, 0, 1}, ShadingModel::MetallicRoughness, {0.2f, 0.4f, 0.8f, 1}));
+    s.lights.push_back(directionalLight({0, 0, -1}, 3));
+    RenderOptions options;
+    options.backendKind = GetParam();
+    const int c = kSize / 2;
+    const Vec4f depth = renderAov(s, options, Aov::Depth, true).at(c, c);
+    EXPECT_FLOAT_EQ(depth.x, 9.0f);
+    const Vec4f normal = renderAov(s, options, Aov::Normal, true).at(c, c);
+    EXPECT_FLOAT_EQ(normal.x, 0.0f);
+    EXPECT_FLOAT_EQ(normal.z, 1.0f);
+    const LinearImage albedo = renderAov(s, options, Aov::Albedo, true);
+    EXPECT_FLOAT_EQ(albedo.at(c, c).x, 0.2f);
+    EXPECT_FLOAT_EQ(albedo.at(c, c).z, 0.8f);
+    EXPECT_EQ(albedo.at(1, 1).w, 0.0f);
+    EXPECT_EQ(renderAov(s, options, Aov::Depth, true).at(1, 1).x, 0.0f);
+    EXPECT_NEAR(displayOf(renderAov(s, options, Aov::Depth, false).at(c, c)).x, 1.0, 1e-6);
+    EXPECT_EQ(aovPath("out/frame.exr", Aov::Depth), std::filesystem::path("out/frame.depth.exr"));
+    EXPECT_EQ(aovPath("a.b.png", Aov::Albedo), std::filesystem::path("a.b.albedo.png"));
 }
 
 INSTANTIATE_TEST_SUITE_P(BothBackEnds, DebugViews,

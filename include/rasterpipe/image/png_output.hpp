@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include <rasterpipe/image/framebuffer.hpp>
+#include <rasterpipe/image/image_encoding.hpp>
 
 namespace rasterpipe {
 
@@ -14,5 +15,10 @@ namespace rasterpipe {
 // the format is unknown, OiioModuleUnavailable when a non-PNG format needs the module and
 // it cannot be loaded.
 void writeSrgb8Image(const std::filesystem::path& path, const Srgb8Image& image);
+
+// Writes a display-linear image (resolved and tone mapped) in `encoding`: 8-bit through
+// encodeToSrgb8 and writeSrgb8Image (libpng for PNG, the fast path), 16-bit sRGB and linear
+// OpenEXR through the OpenImageIO module. Throws as writeSrgb8Image.
+void writeImage(const std::filesystem::path& path, const LinearImage& image, const ImageEncoding& encoding);
 
 }  // namespace rasterpipe

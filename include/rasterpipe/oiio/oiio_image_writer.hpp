@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <rasterpipe/image/framebuffer.hpp>
+#include <rasterpipe/image/image_encoding.hpp>
 
 namespace rasterpipe {
 
@@ -18,6 +19,12 @@ namespace rasterpipe {
 // formats OpenImageIO can encode into memory are, and the bytes written with checked writes;
 // the others are read back after writing.
 void writeSrgb8ImageWithOiio(const std::filesystem::path& path, const Srgb8Image& image);
+
+// A display-linear image (straight alpha) in `encoding`: 16-bit samples sRGB-encoded with
+// the exact curve, clamped to [0, 1], tagged sRGB (PNG, TIFF); or OpenEXR half or float,
+// linear, not clamped, alpha premultiplied as OpenEXR's convention has it (Kainz et al.,
+// "Technical Introduction to OpenEXR", §"Premultiplied alpha"). Same checks as above.
+void writeImageWithOiio(const std::filesystem::path& path, const LinearImage& image, const ImageEncoding& encoding);
 
 // Frames of one size as the subimages of one file (OpenImageIO's "multiimage" formats: GIF)
 // at `framesPerSecond` (stored as a rational, GIF rounds the delay to 1/100 s), looping

@@ -27,15 +27,16 @@
 #include <rasterpipe/compare/compare_request.hpp>
 #include <rasterpipe/image/decoded_image.hpp>
 #include <rasterpipe/image/framebuffer.hpp>
+#include <rasterpipe/image/image_encoding.hpp>
 
 namespace rasterpipe {
 
 // Bumped whenever OiioModule changes, so that a module of another build is refused rather
 // than called through a different virtual table. Part of the entry point's name too.
-inline constexpr int kOiioModuleInterfaceVersion = 2;
+inline constexpr int kOiioModuleInterfaceVersion = 3;
 inline constexpr const char* kOiioModuleFileName = "librasterpipe_oiio.so";
 // The module's one exported function; it returns the module's single OiioModule.
-inline constexpr const char* kOiioModuleEntryPoint = "rasterpipe_oiio_module_v2";
+inline constexpr const char* kOiioModuleEntryPoint = "rasterpipe_oiio_module_v3";
 
 class OiioModule {
 public:
@@ -49,6 +50,11 @@ public:
     // Writes 8-bit sRGB pixels in the format the extension names (writeFileAtomically).
     // Throws InputError naming the file when the format is unknown or the write fails.
     virtual void writeSrgb8Image(const std::filesystem::path& path, const Srgb8Image& image) const = 0;
+    // Writes a display-linear image (after tone mapping) in `encoding` (image_encoding.hpp):
+    // 16-bit sRGB-encoded (PNG, TIFF) or linear half/float OpenEXR (writeFileAtomically).
+    // Throws InputError naming the file when the format cannot hold it or the write fails.
+    virtual void writeImage(const std::filesystem::path& path, const LinearImage& image,
+                            const ImageEncoding& encoding) const = 0;
     // Writes the frames as one animated image (GIF) at `framesPerSecond`, looping forever
     // (writeFileAtomically). Throws InputError naming the file when the format cannot hold
     // several frames or the write fails.
