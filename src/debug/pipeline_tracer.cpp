@@ -480,9 +480,17 @@ RasterStatistics PipelineTracer::drawPoints(std::span<const ScreenVertex> points
 
 void PipelineTracer::onFrameEnd(const Framebuffer& framebuffer) {
     LinearImage resolved = framebuffer.resolve();
-    Srgb8Image encoded = encodeToSrgb8(resolved, frame_.withAlpha);
+    LinearImage display = resolved;
+    pixel_.toneMapped = toneMapper_ != ToneMapper::None || exposureEv_ != 0;
+    if (pixel_.toneMapped) {
+        toneMapImage(display, toneMapper_, exposureEv_);
+        pixel_.toneMapping = toneMapperName(toneMapper_);
+        pixel_.exposureEv = exposureEv_;
+    }
+    Srgb8Image encoded = encodeToSrgb8(display, frame_.withAlpha);
     auto finalOf = [&](int x, int y, Vec4f& linear, std::array<std::uint8_t, 4>& srgb) {
         linear = resolved.at(x, y);
+        pixel_.finalToneMapped = display.at(x, y);
         std::size_t base = (static_cast<std::size_t>(y) * encoded.width + x) * encoded.channels;
         srgb = {0, 0, 0, 255};
         for (int c = 0; c < encoded.channels; ++c) srgb[static_cast<std::size_t>(c)] = encoded.bytes[base + c];

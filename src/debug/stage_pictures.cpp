@@ -371,8 +371,15 @@ StagePicture ndcPicture(const Scene& scene, const StageRecording& recording) {
     return picture;
 }
 
-StagePicture screenPicture(const Scene& scene, const StageRecording& recording, const Framebuffer& finalImage) {
+StagePicture screenPicture(const Scene& scene, const StageRecording& recording, const Framebuffer& finalImage,
+                           ToneMapper toneMapper, double exposureEv) {
     Framebuffer target = finalImage;
+    // The final image as render would write it (--exposure, --tone-mapping), sample by sample,
+    // before the outlines go on top in their own colours.
+    for (int y = 0; y < target.height(); ++y) {
+        toneMapColors(target.colorSamples(0, y), static_cast<std::size_t>(target.width()) * target.samplesPerPixel(),
+                      toneMapper, exposureEv);
+    }
     std::vector<ScreenLine> drawn, culled;
     for (const RecordedInstance& instance : recording.instances) {
         for (const RecordedTriangle& t : instance.triangles) {
@@ -402,13 +409,14 @@ StagePicture screenPicture(const Scene& scene, const StageRecording& recording, 
 
 }  // namespace
 
-std::vector<StagePicture> makeStagePictures(const Scene& scene, const StageRecording& recording, const Framebuffer& finalImage) {
+std::vector<StagePicture> makeStagePictures(const Scene& scene, const StageRecording& recording, const Framebuffer& finalImage,
+                                            ToneMapper toneMapper, double exposureEv) {
     const double depth = displayDepth(scene, scene.camera.worldToEye());
     std::vector<StagePicture> pictures;
     pictures.push_back(worldPicture(scene, depth));
     pictures.push_back(eyePicture(scene, depth));
     pictures.push_back(ndcPicture(scene, recording));
-    pictures.push_back(screenPicture(scene, recording, finalImage));
+    pictures.push_back(screenPicture(scene, recording, finalImage, toneMapper, exposureEv));
     return pictures;
 }
 

@@ -216,6 +216,14 @@ std::string formatPixelTraceJson(const PixelTrace& trace) {
     }
     json srgb = json::array();
     for (int c = 0; c < (trace.frame.withAlpha ? 4 : 3); ++c) srgb.push_back(trace.finalSrgb8[static_cast<std::size_t>(c)]);
+    json final = {{"samples", jsonSamples(trace.finalSamples, trace.finalDepths)},
+                  {"resolved_linear", jsonVec(trace.finalLinear)}};
+    if (trace.toneMapped) {
+        final["tone_mapping"] = trace.toneMapping;
+        final["exposure_ev"] = trace.exposureEv;
+        final["tone_mapped"] = jsonVec(trace.finalToneMapped);
+    }
+    final["srgb8"] = srgb;
     json j = {{"trace", "pixel"},
               {"pixel", {trace.x, trace.y}},
               {"frame", jsonFrame(trace.frame)},
@@ -223,9 +231,7 @@ std::string formatPixelTraceJson(const PixelTrace& trace) {
               {"fragments", fragments},
               {"lines_and_points", others},
               {"unexplained_changes", trace.unexplainedChanges},
-              {"final", {{"samples", jsonSamples(trace.finalSamples, trace.finalDepths)},
-                         {"resolved_linear", jsonVec(trace.finalLinear)},
-                         {"srgb8", srgb}}}};
+              {"final", final}};
     return j.dump(2) + "\n";
 }
 

@@ -208,7 +208,13 @@ std::string formatPixelTraceText(const PixelTrace& trace) {
     }
     out << "\nfinal pixel:\n";
     writeSamplesLine(out, "samples", trace.finalSamples, trace.finalDepths);
-    out << "  resolved (linear) " << vec(trace.finalLinear) << " → sRGB8 (" << int{trace.finalSrgb8[0]} << ", "
+    out << "  resolved (linear) " << vec(trace.finalLinear);
+    if (trace.toneMapped) {
+        char ev[32];
+        std::snprintf(ev, sizeof ev, "%+g EV", trace.exposureEv);
+        out << " → " << trace.toneMapping << ", " << ev << ": " << vec(trace.finalToneMapped);
+    }
+    out << " → sRGB8 (" << int{trace.finalSrgb8[0]} << ", "
         << int{trace.finalSrgb8[1]} << ", " << int{trace.finalSrgb8[2]};
     if (trace.frame.withAlpha) out << ", " << int{trace.finalSrgb8[3]};
     char hex[16];

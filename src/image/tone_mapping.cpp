@@ -93,17 +93,21 @@ Vec3f toneMap(Vec3f linear, ToneMapper mapper) {
     return linear;
 }
 
-void toneMapImage(LinearImage& image, ToneMapper mapper, double exposureEv) {
+void toneMapColors(Vec4f* colors, std::size_t count, ToneMapper mapper, double exposureEv) {
     if (mapper == ToneMapper::None && exposureEv == 0) return;  // the identity, bit for bit
     const float scale = static_cast<float>(std::exp2(exposureEv));
+    for (std::size_t i = 0; i < count; ++i) {
+        Vec3f c = toneMap(colors[i].xyz() * scale, mapper);
+        colors[i] = {c.x, c.y, c.z, colors[i].w};
+    }
+}
+
+void toneMapImage(LinearImage& image, ToneMapper mapper, double exposureEv) {
+    if (mapper == ToneMapper::None && exposureEv == 0) return;  // the identity, bit for bit
     parallelForRange(static_cast<std::size_t>(image.height), 16, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t y = begin; y < end; ++y) {
-            Vec4f* row = &image.pixels[y * static_cast<std::size_t>(image.width)];
-            for (int x = 0; x < image.width; ++x) {
-                Vec3f c = toneMap(row[x].xyz() * scale, mapper);
-                row[x] = {c.x, c.y, c.z, row[x].w};
-            }
-        }
+        for (std::size_t y = begin; y < end; ++y)
+            toneMapColors(&image.pixels[y * static_cast<std::size_t>(image.width)], static_cast<std::size_t>(image.width),
+                          mapper, exposureEv);
     });
 }
 

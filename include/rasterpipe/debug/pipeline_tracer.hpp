@@ -15,6 +15,8 @@
 // Does not implement: tracing with a back end other than the reference one.
 #pragma once
 
+#include <rasterpipe/image/tone_mapping.hpp>
+
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -62,11 +64,20 @@ public:
     RasterStatistics drawPoints(std::span<const ScreenVertex> points, const DrawState& state,
                                 Framebuffer& target) override;
 
+    // The tone mapping the render command would apply (--tone-mapping, --exposure): the final
+    // pixel's sRGB8 value is then that of the tone-mapped pixel, as the PNG holds it.
+    void setToneMapping(ToneMapper mapper, double exposureEv) {
+        toneMapper_ = mapper;
+        exposureEv_ = exposureEv;
+    }
+
     // The results, complete after renderScene returned.
     const PixelTrace& pixelTrace() const { return pixel_; }
     const TriangleTrace& triangleTrace() const { return triangle_; }
 
 private:
+    ToneMapper toneMapper_ = ToneMapper::None;
+    double exposureEv_ = 0;
     bool wantsTriangle(std::uint32_t triangleIndex) const;
     // True in pixel mode when the traced pixel lies inside `target`.
     bool tracesPixelIn(const Framebuffer& target) const;

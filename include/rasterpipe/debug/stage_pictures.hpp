@@ -22,6 +22,7 @@
 
 #include <rasterpipe/debug/stage_recorder.hpp>
 #include <rasterpipe/image/framebuffer.hpp>
+#include <rasterpipe/image/tone_mapping.hpp>
 #include <rasterpipe/scene/scene.hpp>
 
 namespace rasterpipe::debug {
@@ -32,8 +33,11 @@ struct StagePicture {
 };
 
 // `scene` is drawn at its own width, height and samples; `recording` is what rendering it
-// with a StageRecorder produced, and `finalImage` that render's framebuffer.
+// with a StageRecorder produced, and `finalImage` that render's framebuffer, shown in the
+// screen-space picture after `exposureEv` and `toneMapper` (render's --exposure and
+// --tone-mapping; applied per sample, before the outlines are drawn over it).
 std::vector<StagePicture> makeStagePictures(const Scene& scene, const StageRecording& recording,
-                                            const Framebuffer& finalImage);
+                                            const Framebuffer& finalImage, ToneMapper toneMapper = ToneMapper::None,
+                                            double exposureEv = 0);
 
 }  // namespace rasterpipe::debug

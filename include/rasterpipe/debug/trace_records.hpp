@@ -140,6 +140,12 @@ struct PixelTrace {
     std::vector<Vec4f> finalSamples;
     std::vector<float> finalDepths;
     Vec4f finalLinear;                  // the resolved pixel
+    // After --exposure and --tone-mapping (image/tone_mapping.hpp), when either is set
+    // (toneMapped false: the sRGB8 value encodes finalLinear itself).
+    bool toneMapped = false;
+    std::string toneMapping;            // the tone mapper's name
+    double exposureEv = 0;
+    Vec4f finalToneMapped;
     std::array<std::uint8_t, 4> finalSrgb8{};  // what the PNG holds (alpha only when frame.withAlpha)
 };
 

@@ -20,6 +20,8 @@
 // Alpha is left alone. Does not implement: a display other than sRGB, auto exposure.
 #pragma once
 
+#include <cstddef>
+
 #include <rasterpipe/image/framebuffer.hpp>
 #include <rasterpipe/math/vec.hpp>
 
@@ -32,6 +34,9 @@ const char* toneMapperName(ToneMapper mapper);
 
 // One colour through `mapper` (no exposure).
 Vec3f toneMap(Vec3f linear, ToneMapper mapper);
+
+// `count` colours scaled by 2^exposureEv and tone mapped, in place (alpha kept).
+void toneMapColors(Vec4f* colors, std::size_t count, ToneMapper mapper, double exposureEv);
 
 // Every pixel of `image` scaled by 2^exposureEv and tone mapped, in place (rows in parallel).
 void toneMapImage(LinearImage& image, ToneMapper mapper, double exposureEv);
