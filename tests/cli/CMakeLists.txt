@@ -41,3 +41,8 @@ add_test(NAME cli.manual_and_completion
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/manual_and_completion.sh $<TARGET_FILE:rasterpipe>
     ${PROJECT_BINARY_DIR}/src/cli/rasterpipe.1 ${PROJECT_BINARY_DIR}/src/cli/rasterpipe.bash ${PROJECT_BINARY_DIR})
 set_tests_properties(cli.command_line cli.manual_and_completion PROPERTIES LABELS cli)
+# --environment FILE.hdr (docs/shading.md): a .hdr written by oiiotool lights a sphere as the
+# white furnace says; a bad or missing file exits 2 naming it.
+add_test(NAME cli.environment_option
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/environment_option.sh $<TARGET_FILE:rasterpipe>)
+set_tests_properties(cli.environment_option PROPERTIES LABELS cli)
