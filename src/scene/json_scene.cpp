@@ -16,6 +16,7 @@
 #include <rasterpipe/orientation/spec.hpp>
 #include <rasterpipe/raster/fixed_point.hpp>
 #include <rasterpipe/raster/sample_pattern.hpp>
+#include <rasterpipe/scene/environment_light.hpp>
 #include <rasterpipe/scene/json_reader.hpp>
 #include <rasterpipe/scene/primitives.hpp>
 
@@ -366,7 +367,8 @@ Scene parseJsonScene(const std::string& text, const std::string& fileName, const
     nlohmann::json document = JsonReader::parseDocument(text, fileName);
     JsonReader root(document, fileName, "");
     root.requireObject();
-    root.rejectUnknownKeys({"$schema", "format", "image", "background", "handedness", "units", "camera", "lights", "objects", "animation"});
+    root.rejectUnknownKeys({"$schema", "format", "image", "background", "handedness", "units", "camera", "lights", "environment",
+                            "objects", "animation"});
     if (root.has("format") && root.child("format").string() != "rasterpipe-scene-1") {
         root.child("format").fail("expected \"rasterpipe-scene-1\"");
     }
@@ -397,6 +399,16 @@ Scene parseJsonScene(const std::string& text, const std::string& fileName, const
     if (root.has("lights")) {
         JsonReader lights = root.child("lights");
         for (std::size_t i = 0; i < lights.arraySize(); ++i) scene.lights.push_back(readLight(lights.element(i), leftHanded));
+    }
+    if (root.has("environment")) {
+        // The built-in studio environment as the scene's image-based light (docs/shading.md,
+        // "Default lighting"), so that a scene with lights can have it too.
+        JsonReader environment = root.child("environment");
+        environment.rejectUnknownKeys({"type", "intensity"});
+        const std::string type = environment.child("type").string();
+        if (type != "studio") environment.child("type").fail("expected \"studio\", got \"" + type + "\"");
+        const double intensity = environment.has("intensity") ? environment.child("intensity").numberInRange(0, 1e6, true, true) : 1.0;
+        scene.environment = std::make_shared<EnvironmentLight>(makeStudioEnvironment(), static_cast<float>(intensity), 0.0f);
     }
     std::vector<JsonObjectPlacement> placements;
     if (root.has("objects")) {

@@ -158,7 +158,8 @@ prefix=""
 fi
 refused huge-image-default-limit "rendering 16384 × 16384 pixels × 4 samples" "more than the memory limit" -- render "$source_dir/scenes/showcase.json" --width 16384 --height 16384 --max-memory 16G
 refused deep-nesting "deep_nesting.gltf: arrays and objects nest 100001 deep, more than the limit of 64" -- render "$s/deep_nesting.gltf"
-refused max-memory-low "rendering 800 × 450 pixels × 4 samples" "more than the memory limit of 1.00 MiB" -- render "$source_dir/scenes/showcase.json" --max-memory 1M
+# 16M: the showcase's textures (6.4 MiB decoded) fit, its 800 × 450 × 4 framebuffer does not.
+refused max-memory-low "rendering 800 × 450 pixels × 4 samples" "more than the memory limit of 16.0 MiB" -- render "$source_dir/scenes/showcase.json" --max-memory 16M
 refused max-memory-bad "--max-memory: expected a size such as 512M" -- render "$source_dir/scenes/showcase.json" --max-memory lots
 renders max-memory-enough "" -- render "$source_dir/scenes/showcase.json" --max-memory 64M
 cases=$((cases + 1))
