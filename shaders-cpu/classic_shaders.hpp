@@ -53,40 +53,36 @@ ClassicLightSums classicLightSums(const ClassicLighting& lighting, Vec3f n, Vec3
 // base · (1 − metallic) · D + mix(0.04, base, metallic) · S (no emission).
 Vec3f classicRadiance(const Material& material, Vec3f base, const ClassicLightSums& sums);
 
-class FlatShader final : public FragmentShader {
+// What the three share: the material, the lights, the alpha mask's discard.
+class ClassicShader : public FragmentShader {
 public:
-    FlatShader(const Material& material, ClassicLighting lighting) : material_(material), lighting_(lighting) {}
-    VaryingMask varyingsRead() const override;
+    ClassicShader(const Material& material, ClassicLighting lighting) : material_(material), lighting_(lighting) {}
     bool mayDiscard() const override { return material_.alphaMode == AlphaMode::Mask; }
-    void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
 
-private:
+protected:
     const Material& material_;
     ClassicLighting lighting_;
 };
 
-class GouraudShader final : public FragmentShader {
+class FlatShader final : public ClassicShader {
 public:
-    GouraudShader(const Material& material, ClassicLighting lighting) : material_(material), lighting_(lighting) {}
+    using ClassicShader::ClassicShader;
     VaryingMask varyingsRead() const override;
-    bool mayDiscard() const override { return material_.alphaMode == AlphaMode::Mask; }
     void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
-
-private:
-    const Material& material_;
-    ClassicLighting lighting_;
 };
 
-class BlinnPhongShader final : public FragmentShader {
+class GouraudShader final : public ClassicShader {
 public:
-    BlinnPhongShader(const Material& material, ClassicLighting lighting) : material_(material), lighting_(lighting) {}
+    using ClassicShader::ClassicShader;
     VaryingMask varyingsRead() const override;
-    bool mayDiscard() const override { return material_.alphaMode == AlphaMode::Mask; }
     void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
+};
 
-private:
-    const Material& material_;
-    ClassicLighting lighting_;
+class BlinnPhongShader final : public ClassicShader {
+public:
+    using ClassicShader::ClassicShader;
+    VaryingMask varyingsRead() const override;
+    void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
 };
 
 }  // namespace rasterpipe

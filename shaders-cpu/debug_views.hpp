@@ -21,32 +21,36 @@ namespace rasterpipe {
 // The linear value that the sRGB encoder turns into `display` (each in [0, 1]).
 Vec3f linearForDisplay(Vec3f display);
 
+// What the views of one quantity share: their material (for its alpha mask and inputs).
+class MaterialView : public FragmentShader {
+public:
+    explicit MaterialView(const Material& material) : material_(material) {}
+    bool mayDiscard() const override { return material_.alphaMode == AlphaMode::Mask; }
+
+protected:
+    const Material& material_;
+};
+
 // The shading normal of surface_normal.hpp (normal map included, flipped on back faces), in
 // eye space: colour n · ½ + ½ (+X right red, +Y up green, +Z towards the viewer blue), or,
 // `raw`, n itself (the normal AOV of an OpenEXR output).
-class NormalsView final : public FragmentShader {
+class NormalsView final : public MaterialView {
 public:
-    NormalsView(const Material& material, bool raw) : material_(material), raw_(raw) {}
+    NormalsView(const Material& material, bool raw) : MaterialView(material), raw_(raw) {}
     VaryingMask varyingsRead() const override;
-    bool mayDiscard() const override { return material_.alphaMode == AlphaMode::Mask; }
     void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
 
 private:
-    const Material& material_;
     bool raw_;
 };
 
 // The eye-space distance along −Z, d = −z_eye, in every colour channel: finished by
 // finishDepthView (a grey ramp over the frame's range) or written as is (the depth AOV).
-class DepthView final : public FragmentShader {
+class DepthView final : public MaterialView {
 public:
-    explicit DepthView(const Material& material) : material_(material) {}
+    using MaterialView::MaterialView;
     VaryingMask varyingsRead() const override;
-    bool mayDiscard() const override { return material_.alphaMode == AlphaMode::Mask; }
     void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
-
-private:
-    const Material& material_;
 };
 
 // Every sample a fragment wrote (depth < 1) becomes a grey of its distance d over the range
@@ -55,15 +59,11 @@ private:
 void finishDepthView(Framebuffer& framebuffer);
 
 // TEXCOORD_0 as colour: (fract u, fract v, 0), so a repeating texture's tiles show.
-class UvView final : public FragmentShader {
+class UvView final : public MaterialView {
 public:
-    explicit UvView(const Material& material) : material_(material) {}
+    using MaterialView::MaterialView;
     VaryingMask varyingsRead() const override;
-    bool mayDiscard() const override { return material_.alphaMode == AlphaMode::Mask; }
     void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
-
-private:
-    const Material& material_;
 };
 
 // The shading of `shaded` (the material's own shader) with the edges of the drawn triangle
@@ -90,15 +90,11 @@ private:
 // alone keeps the tiled back end from holding draws back, raster_backend.hpp), on every back
 // end: the fragments a renderer without hidden-surface removal shades. A discarded fragment
 // (alpha mask) is not counted.
-class OverdrawView final : public FragmentShader {
+class OverdrawView final : public MaterialView {
 public:
-    explicit OverdrawView(const Material& material) : material_(material) {}
+    using MaterialView::MaterialView;
     VaryingMask varyingsRead() const override;
-    bool mayDiscard() const override { return material_.alphaMode == AlphaMode::Mask; }
     void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
-
-private:
-    const Material& material_;
 };
 
 // The colour of each count (the red channel) of the overdraw view: `background` where it is
@@ -127,31 +123,23 @@ private:
 // 2 green, 3 cyan, 4 blue, 5 magenta, then repeating; a fractional λ blends the colours of
 // the two levels around it (the two a trilinear filter reads). A material without a base
 // colour texture is grey.
-class MipLevelView final : public FragmentShader {
+class MipLevelView final : public MaterialView {
 public:
-    explicit MipLevelView(const Material& material) : material_(material) {}
+    using MaterialView::MaterialView;
     VaryingMask varyingsRead() const override;
-    bool mayDiscard() const override { return material_.alphaMode == AlphaMode::Mask; }
     void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
-
-private:
-    const Material& material_;
 };
 Vec3f mipLevelColor(int level);
 
 // Front faces kFrontColor, back faces kBackColor (visible only on double-sided materials:
 // the others are culled), each lit by a head light (½ + ½ |N_face · V|) so shape shows.
-class FacingView final : public FragmentShader {
+class FacingView final : public MaterialView {
 public:
     static constexpr Vec3f kFrontColor{0.1f, 0.3f, 1.0f};  // linear: blue
     static constexpr Vec3f kBackColor{1.0f, 0.1f, 0.05f};  // linear: red
-    explicit FacingView(const Material& material) : material_(material) {}
+    using MaterialView::MaterialView;
     VaryingMask varyingsRead() const override;
-    bool mayDiscard() const override { return material_.alphaMode == AlphaMode::Mask; }
     void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
-
-private:
-    const Material& material_;
 };
 
 // ½ + ½ |N_face · V| at an eye-space position: the head light of the clipped and facing views.

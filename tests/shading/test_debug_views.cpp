@@ -4,6 +4,8 @@
 // Blinn-Phong's per-pixel lighting under a point light, the overdraw counts of two
 // overlapping squares drawn in both orders (hidden-surface removal on: the view must turn it
 // off), the normals' and depth's 8-bit values, the clipped, facing and wireframe views.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include <rasterpipe/image/srgb.hpp>
@@ -27,6 +29,15 @@ MeshInstance square(double side, Vec3d centre, ShadingModel shading, Vec4f color
 }
 
 Vec3d displayOf(Vec4f linear) { return {encodeSrgb(linear.x), encodeSrgb(linear.y), encodeSrgb(linear.z)}; }
+
+// `got` is `colour` times one factor in [½, 1] (a head light's), channel for channel
+// (1e-5: float shading). `colour`'s largest channel is 1.
+void expectHeadLitColour(Vec4f got, Vec3d colour) {
+    const double factor = std::max({got.x, got.y, got.z});
+    EXPECT_GE(factor, 0.5);
+    EXPECT_LE(factor, 1.0);
+    for (std::size_t c = 0; c < 3; ++c) EXPECT_NEAR(got[c], colour[c] * factor, 1e-5) << "channel " << c;
+}
 
 class DebugViews : public ::testing::TestWithParam<RasterBackendKind> {
 protected:
@@ -160,11 +171,7 @@ TEST_P(DebugViews, ClippedTrianglesAreHighlighted) {
     LinearImage image = render(s, DebugView::Clipped);
     int px, py;
     pixelAt(-1.8, 0, px, py);
-    const Vec4f cut = image.at(px, py);
-    EXPECT_NEAR(cut.y / cut.x, 0.05, 1e-5);
-    EXPECT_NEAR(cut.z / cut.x, 0.6, 1e-5);
-    EXPECT_GE(cut.x, 0.5f);
-    EXPECT_LE(cut.x, 1.0f);
+    expectHeadLitColour(image.at(px, py), {1, 0.05, 0.6});
     pixelAt(1, 0, px, py);
     const Vec4f whole = image.at(px, py);
     EXPECT_FLOAT_EQ(whole.x, 0.2f);
@@ -183,13 +190,9 @@ TEST_P(DebugViews, FacingColoursFrontAndBackFaces) {
     LinearImage image = render(s, DebugView::Facing);
     int px, py;
     pixelAt(-1, 0, px, py);
-    const Vec4f f = image.at(px, py);
-    EXPECT_NEAR(f.x / f.z, 0.1, 1e-5);
-    EXPECT_NEAR(f.y / f.z, 0.3, 1e-5);
+    expectHeadLitColour(image.at(px, py), {0.1, 0.3, 1});
     pixelAt(1, 0, px, py);
-    const Vec4f b = image.at(px, py);
-    EXPECT_NEAR(b.y / b.x, 0.1, 1e-5);
-    EXPECT_NEAR(b.z / b.x, 0.05, 1e-5);
+    expectHeadLitColour(image.at(px, py), {1, 0.1, 0.05});
 }
 
 // A white unlit square 50 pixels wide, its left edge on pixel column 75's left border: the
