@@ -237,3 +237,15 @@ TEST_P(DebugViews, AovsHoldDepthNormalAndAlbedo) {
 INSTANTIATE_TEST_SUITE_P(BothBackEnds, DebugViews,
                          ::testing::Values(RasterBackendKind::Reference, RasterBackendKind::Tiled),
                          [](const auto& info) { return std::string(rasterBackendName(info.param)); });
+
+// Every name of --shader names exactly one shader or view, and that one's name is the name.
+TEST(ShaderChoice, EveryNameParsesToItsShaderOrView) {
+    for (const char* name : kShaderChoiceNameList) {
+        const std::optional<ShaderChoice> choice = shaderChoiceNamed(name);
+        ASSERT_TRUE(choice) << name;
+        ASSERT_NE(choice->shading.has_value(), choice->view.has_value()) << name;
+        EXPECT_STREQ(choice->shading ? shadingModelName(*choice->shading) : debugViewName(*choice->view), name);
+    }
+    EXPECT_FALSE(shaderChoiceNamed("phong"));
+    EXPECT_FALSE(shaderChoiceNamed(""));
+}

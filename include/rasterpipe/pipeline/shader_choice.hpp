@@ -6,6 +6,7 @@
 // and post-processing (render.cpp).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string_view>
 
@@ -45,7 +46,11 @@ struct ShaderChoice {
     std::optional<DebugView> view;
 };
 
-// Every name --shader accepts, comma-separated, for messages and help.
+// Every name --shader accepts, in the order the help lists them.
+inline constexpr std::array<const char*, 14> kShaderChoiceNameList = {
+    "pbr", "lambert", "unlit", "flat", "gouraud", "blinn-phong", "normals",
+    "depth", "uv", "wireframe", "overdraw", "clipped", "mip-level", "facing"};
+// The same, comma-separated, for messages.
 inline constexpr const char* kShaderChoiceNames =
     "pbr, lambert, unlit, flat, gouraud, blinn-phong, normals, depth, uv, wireframe, overdraw, clipped, mip-level, facing";
 
