@@ -1,4 +1,5 @@
 // `rasterpipe render SCENE -o OUT.png [options]`: the whole pipeline, scene file to image.
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -6,13 +7,16 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <rasterpipe/gltf/gltf_scene.hpp>
 #include <rasterpipe/image/color.hpp>
+#include <rasterpipe/image/image_encoding.hpp>
 #include <rasterpipe/image/png_output.hpp>
 #include <rasterpipe/image/tone_mapping.hpp>
 #include <rasterpipe/io/input_error.hpp>
 #include <rasterpipe/parallel/thread_limit.hpp>
+#include <rasterpipe/pipeline/aov.hpp>
 #include <rasterpipe/pipeline/render.hpp>
 #include <rasterpipe/raster/fixed_point.hpp>
 #include <rasterpipe/raster/stage_clock.hpp>
@@ -37,6 +41,8 @@ Examples:
   rasterpipe render scenes/showcase.json -o showcase.png
   rasterpipe render model.glb -o model.png --width 512 --samples 4 --background '#00000000'
   rasterpipe render model.glb -o lit.png --shader pbr --tone-mapping pbr-neutral --exposure 1
+  rasterpipe render model.glb -o model.exr --background transparent --aov depth,normal,albedo
+  rasterpipe render scenes/showcase.json -o clipped.png --shader clipped
 
 Exit codes: 0 written, 2 bad input or usage, or over a limit (nothing written), 3 internal
 error, 4 the OpenImageIO module is missing (README.md, "Exit codes"))";
@@ -45,6 +51,8 @@ struct RenderCommandOptions {
     SceneArguments scene;
     std::string outputPath;
     std::optional<Vec4f> background;
+    int bitDepth = 0;        // 0: the format's default (image_encoding.hpp)
+    std::vector<Aov> aovs;   // --aov, in the order given
     Precision precision = Precision::Double;
     TextureLodRule textureLod = kDefaultTextureLodRule;
     BackendOptions backend;
@@ -62,11 +70,37 @@ CommandRunner defineRenderCommand(CLI::App& command) {
     addValueOption(command, "-o,--output", "OUT.png", "the image to write (written atomically: no partial file, ever)",
                    o->outputPath);
     addSceneOptions(command, o->scene);
-    addValueOption(command, "--background", "COLOR", "#RRGGBB or #RRGGBBAA (sRGB); with alpha < FF the PNG has alpha",
+    addValueOption(command, "--background", "COLOR",
+                   "#RRGGBB or #RRGGBBAA (sRGB), or transparent (#00000000); with\n"
+                   "alpha < FF the image has an alpha channel (0 where nothing is drawn)",
                    [o](const std::string& option, const std::string& text) {
-                       o->background = parseHexColor(text);
-                       if (!o->background) throw InputError("", option, "expected #RRGGBB or #RRGGBBAA, got '" + text + "'");
+                       o->background = text == "transparent" ? std::optional<Vec4f>(Vec4f{0, 0, 0, 0}) : parseHexColor(text);
+                       if (!o->background) {
+                           throw InputError("", option, "expected #RRGGBB, #RRGGBBAA or transparent, got '" + text + "'");
+                       }
                    });
+    addChoiceOption<int>(command, "--bit-depth",
+                         "bits per sample: 8 (PNG's default), 16 (16-bit sRGB PNG; half\n"
+                         "OpenEXR, .exr's default), 32 (float OpenEXR) (docs/shading.md)",
+                         {{"8", 8}, {"16", 16}, {"32", 32}}, [o](int depth) { o->bitDepth = depth; })
+        ->group("Output");
+    addValueOption(command, "--aov", "depth,normal,albedo",
+                   "also write OUT.depth.EXT, OUT.normal.EXT, OUT.albedo.EXT beside\n"
+                   "the output: eye distance, eye-space normal, base colour (raw\n"
+                   "values in .exr; pictures in .png; docs/shading.md, \"Outputs\")",
+                   [o](const std::string& option, const std::string& text) {
+                       o->aovs.clear();
+                       std::size_t start = 0;
+                       while (start <= text.size()) {
+                           const std::size_t comma = std::min(text.find(',', start), text.size());
+                           const std::string name = text.substr(start, comma - start);
+                           std::optional<Aov> aov = aovNamed(name);
+                           if (!aov) throw InputError("", option, "expected depth, normal or albedo, got '" + name + "'");
+                           if (std::find(o->aovs.begin(), o->aovs.end(), *aov) == o->aovs.end()) o->aovs.push_back(*aov);
+                           start = comma + 1;
+                       }
+                   })
+        ->group("Output");
     addChoiceOption<Precision>(command, "--precision",
                                "double (default) composes transforms and eye-space positions in\n"
                                "double; float rounds world positions to float, to show the\n"
@@ -97,7 +131,9 @@ int runRender(const CLI::App& command, RenderCommandOptions& o) {
     if (!outputPath.parent_path().empty() && !std::filesystem::is_directory(outputPath.parent_path())) {
         throw InputError(o.outputPath, "", "the output directory does not exist");
     }
-    if (!hasExtension(outputPath, {".png"})) throw InputError(o.outputPath, "", "the output must be a .png file");
+    if (!hasExtension(outputPath, {".png", ".exr", ".tif", ".tiff"})) {
+        throw InputError(o.outputPath, "", "the output must be a .png, .exr or .tif file");
+    }
 
     auto start = std::chrono::steady_clock::now();
     MemoryBudget budget = makeMemoryBudget(o.scene.maxMemory);
@@ -118,17 +154,28 @@ int runRender(const CLI::App& command, RenderCommandOptions& o) {
     RenderResult result = renderScene(scene, renderOptions);
     printRenderWarnings("render", scene, result.counts);
     bool withAlpha = scene.background.w < 1.0f;
+    // Checked before rendering, so that a depth the format cannot hold writes nothing.
+    const ImageEncoding encoding = imageEncodingFor(outputPath, o.bitDepth, withAlpha);
     OutputTimes outputTimes;
     auto stageStart = StageClock::now();
     LinearImage resolved = result.framebuffer.resolve();
     outputTimes.resolveMs = millisecondsSince(stageStart);
     toneMapImage(resolved, o.shading.toneMapping, o.shading.exposureEv);
     stageStart = StageClock::now();
-    Srgb8Image encoded = encodeToSrgb8(resolved, withAlpha);
-    outputTimes.encodeMs = millisecondsSince(stageStart);
-    stageStart = StageClock::now();
-    writeSrgb8Image(outputPath, encoded);
+    if (encoding.format == SampleFormat::Unorm8) {
+        // The 8-bit path as it always was: libpng for PNG, timed encode and write.
+        Srgb8Image encoded = encodeToSrgb8(resolved, withAlpha);
+        outputTimes.encodeMs = millisecondsSince(stageStart);
+        stageStart = StageClock::now();
+        writeSrgb8Image(outputPath, encoded);
+    } else {
+        writeImage(outputPath, resolved, encoding);  // 16-bit and OpenEXR: encode and write in one
+    }
     outputTimes.writeMs = millisecondsSince(stageStart);
+    for (Aov aov : o.aovs) {
+        const bool linearFile = encoding.linear();
+        writeImage(aovPath(outputPath, aov), renderAov(scene, renderOptions, aov, linearFile), encoding);
+    }
     auto elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (!quiet()) {
         std::cout << "rasterpipe render: wrote " << o.outputPath << " (" << scene.width << "x" << scene.height << ", "

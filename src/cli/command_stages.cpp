@@ -33,6 +33,7 @@
 #include "exit_codes.hpp"
 #include "frame_timing.hpp"
 #include "scene_warnings.hpp"
+#include "shading_arguments.hpp"
 #include "verbosity.hpp"
 
 namespace rasterpipe::cli {
@@ -67,6 +68,7 @@ struct StagesOptions {
     SceneArguments scene;
     std::string outputDir;
     BackendOptions backend;
+    ShadingArguments shading;
     bool force = false;
 };
 
@@ -116,6 +118,7 @@ CommandRunner defineStagesCommand(CLI::App& command) {
             o->force);
     addSceneOptions(command, o->scene);
     addBackendOptions(command, o->backend);
+    addShadingOptions(command, o->shading);
     return [&command, o] { return runStages(command, *o); };
 }
 
@@ -155,10 +158,12 @@ int runStages(const CLI::App& command, StagesOptions& o) {
     options.backendKind = o.backend.backend;
     options.memory = &budget;
     auto renderStart = std::chrono::steady_clock::now();
+    applyShadingArguments(o.shading, scene, options);
     RenderResult result = renderScene(scene, options);
     printRenderWarnings("stages", scene, result.counts);
     if (verbose()) std::cerr << "rasterpipe stages: rendered and recorded the frame in " << millisecondsSince(renderStart) << " ms\n";
-    std::vector<debug::StagePicture> pictures = debug::makeStagePictures(scene, recorder.recording(), result.framebuffer);
+    std::vector<debug::StagePicture> pictures = debug::makeStagePictures(
+        scene, recorder.recording(), result.framebuffer, o.shading.toneMapping, o.shading.exposureEv);
     for (const debug::StagePicture& picture : pictures) {
         if (std::find(std::begin(kStagesFiles), std::end(kStagesFiles), picture.fileName) == std::end(kStagesFiles)) {
             throw std::logic_error("stages would write " + picture.fileName + ", which kStagesFiles does not list");

@@ -129,6 +129,7 @@ int runTrace(const CLI::App& command, TraceOptions& o) {
     options.backend = &tracer;
     options.memory = &budget;
     applyShadingArguments(o.shading, scene, options);
+    tracer.setToneMapping(o.shading.toneMapping, o.shading.exposureEv);
     auto traceStart = std::chrono::steady_clock::now();
     RenderResult traced = renderScene(scene, options);
     printRenderWarnings("trace", scene, traced.counts);
@@ -144,6 +145,7 @@ int runTrace(const CLI::App& command, TraceOptions& o) {
         plain.memory = &budget;
         plain.lights = options.lights;
         plain.shading = options.shading;
+        plain.view = options.view;
         bool identical = renderScene(scene, plain).framebuffer.identicalTo(traced.framebuffer);
         if (!identical || !quiet()) {
             std::cerr << "rasterpipe trace: traced with the reference back end, which the tracer steps through; the "

@@ -26,9 +26,18 @@ void addShadingOptions(CLI::App& command, ShadingArguments& o) {
                                     {{"file", LightSelection::File}, {"default", LightSelection::Default}, {"none", LightSelection::None}},
                                     [&o](LightSelection lights) { o.lights = lights; })
         ->group(kShadingGroup);
-    addChoiceOption<ShadingModel>(command, "--shader", "draw every material with this shader instead of its own",
-                                  {{"pbr", ShadingModel::MetallicRoughness}, {"lambert", ShadingModel::Lambert}, {"unlit", ShadingModel::Unlit}},
-                                  [&o](ShadingModel shader) { o.shader = shader; })
+    std::vector<std::pair<std::string, ShaderChoice>> shaders;
+    for (const char* name : kShaderChoiceNameList) shaders.emplace_back(name, *shaderChoiceNamed(name));
+    addChoiceOption<ShaderChoice>(command, "--shader",
+                                  "draw every material with this shader instead of its own (pbr,\n"
+                                  "lambert, unlit, flat, gouraud, blinn-phong), or show a debug\n"
+                                  "view (normals, depth, uv, wireframe, overdraw, clipped,\n"
+                                  "mip-level, facing; docs/shading.md)",
+                                  std::move(shaders),
+                                  [&o](ShaderChoice choice) {
+                                      o.shader = choice.shading;
+                                      o.view = choice.view;
+                                  })
         ->group(kShadingGroup);
     addValueOption(command, "--environment", "FILE.hdr|FILE.exr",
                    "image-based lighting from an equirectangular image (linear)", o.environmentPath)
@@ -67,6 +76,7 @@ void addShadingOptions(CLI::App& command, ShadingArguments& o) {
 void applyShadingArguments(const ShadingArguments& arguments, Scene& scene, RenderOptions& options) {
     options.lights = arguments.lights;
     options.shading = arguments.shader;
+    options.view = arguments.view;
     if (arguments.environmentBackground && arguments.environmentPath.empty()) {
         throw InputError("", "--environment-background", "needs --environment FILE");
     }

@@ -12,6 +12,7 @@
 
 #include <rasterpipe/image/tone_mapping.hpp>
 #include <rasterpipe/pipeline/render.hpp>
+#include <rasterpipe/pipeline/shader_choice.hpp>
 #include <rasterpipe/scene/scene.hpp>
 
 #include "arguments.hpp"
@@ -21,6 +22,7 @@ namespace rasterpipe::cli {
 struct ShadingArguments {
     LightSelection lights = LightSelection::File;
     std::optional<ShadingModel> shader;
+    std::optional<DebugView> view;  // --shader naming a debug view (pipeline/shader_choice.hpp)
     std::string environmentPath;  // empty: none
     float environmentIntensity = 1;
     double environmentRotationDegrees = 0;
@@ -33,7 +35,7 @@ struct ShadingArguments {
 // --environment-background, --tone-mapping and --exposure to `command`, into `options`.
 void addShadingOptions(CLI::App& command, ShadingArguments& options);
 
-// Loads the environment, if any, into `scene` and sets `options`' lights and shader.
+// Loads the environment, if any, into `scene` and sets `options`' lights, shader and view.
 void applyShadingArguments(const ShadingArguments& arguments, Scene& scene, RenderOptions& options);
 
 }  // namespace rasterpipe::cli

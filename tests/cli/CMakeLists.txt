@@ -46,3 +46,8 @@ set_tests_properties(cli.command_line cli.manual_and_completion PROPERTIES LABEL
 add_test(NAME cli.environment_option
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/environment_option.sh $<TARGET_FILE:rasterpipe>)
 set_tests_properties(cli.environment_option PROPERTIES LABELS cli)
+# The outputs of docs/shading.md: 16-bit PNG, OpenEXR, transparent background, AOVs, read back
+# with oiiotool; refused bit depths and AOVs; tone mapping in trace and stages.
+add_test(NAME cli.output_formats
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_formats.sh $<TARGET_FILE:rasterpipe>)
+set_tests_properties(cli.output_formats PROPERTIES LABELS cli)
