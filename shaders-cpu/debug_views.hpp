@@ -31,6 +31,18 @@ protected:
     const Material& material_;
 };
 
+// What the views drawn over the material's own shading share (wireframe, clipped): that
+// shader, whose varyings they read and whose discards they keep.
+class OverlayView : public FragmentShader {
+public:
+    explicit OverlayView(const FragmentShader& shaded) : shaded_(shaded) {}
+    VaryingMask varyingsRead() const override { return shaded_.varyingsRead(); }
+    bool mayDiscard() const override { return shaded_.mayDiscard(); }
+
+protected:
+    const FragmentShader& shaded_;
+};
+
 // The shading normal of surface_normal.hpp (normal map included, flipped on back faces), in
 // eye space: colour n · ½ + ½ (+X right red, +Y up green, +Z towards the viewer blue), or,
 // `raw`, n itself (the normal AOV of an OpenEXR output).
@@ -72,16 +84,11 @@ public:
 // dᵢ = λᵢ / (|∂λᵢ/∂x| + |∂λᵢ/∂y|); a line of kWireframeWidth pixels, its edge smoothed over
 // one pixel, black (white over dark shading). The drawn triangles are the clipper's fan pieces, so the edges clipping made
 // show. Lines and points are drawn without an overlay.
-class WireframeView final : public FragmentShader {
+class WireframeView final : public OverlayView {
 public:
     static constexpr float kWireframeWidth = 1.25f;  // pixels
-    explicit WireframeView(const FragmentShader& shaded) : shaded_(shaded) {}
-    VaryingMask varyingsRead() const override { return shaded_.varyingsRead(); }
-    bool mayDiscard() const override { return shaded_.mayDiscard(); }
+    using OverlayView::OverlayView;
     void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
-
-private:
-    const FragmentShader& shaded_;
 };
 
 // One count per fragment, in red (drawn with BlendMode::Add onto a framebuffer cleared to 0),
@@ -106,16 +113,12 @@ Vec3f overdrawHeatColor(int count);
 // Triangles the frustum clipper cut (ScreenTriangle::planesCut ≠ 0) in kClippedHighlight,
 // lit by a head light (½ + ½ |N_face · V|) so their shape shows; the others shaded by
 // `shaded`, the material's own shader.
-class ClippedView final : public FragmentShader {
+class ClippedView final : public OverlayView {
 public:
     static constexpr Vec3f kClippedHighlight{1.0f, 0.05f, 0.6f};  // linear: a saturated magenta
-    explicit ClippedView(const FragmentShader& shaded) : shaded_(shaded) {}
+    using OverlayView::OverlayView;
     VaryingMask varyingsRead() const override { return shaded_.varyingsRead() | kEyePositionVaryings; }
-    bool mayDiscard() const override { return shaded_.mayDiscard(); }
     void shade(const FragmentBatch& batch, FragmentBatchOutput& out) const override;
-
-private:
-    const FragmentShader& shaded_;
 };
 
 // The level of detail λ at which the base colour texture is sampled (texture.hpp, by the

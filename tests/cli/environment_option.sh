@@ -8,10 +8,7 @@
 # usage: environment_option.sh RASTERPIPE
 set -u
 rasterpipe=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { failures=$((failures + 1)); echo "FAIL $1"; }
+source "$(dirname "$0")/image_test_support.sh"
 
 cat > "$work/scene.json" <<'SCENE'
 {"image": {"width": 64, "height": 64, "samples": 1},
@@ -33,11 +30,8 @@ render none --lights default
 render grey --lights default --environment "$work/grey.hdr"
 render bright --lights default --environment "$work/bright.hdr"
 cmp -s "$work/none.png" "$work/grey.png" && fail "the environment did not change the render"
-# The centre pixel's red value in 8-bit levels, read from the PNG by oiiotool's statistics
-# of a 1×1 cut (printed as a float in [0, 1]).
-level() {
-  oiiotool "$1" --cut 1x1+32+32 --printstats 2>&1 | awk '/Stats Max:/ {printf "%d\n", $3 * 255 + 0.5; exit}'
-}
+# The centre pixel's red value in 8-bit levels.
+level() { pixel "$1" 32 32 | awk '{printf "%d\n", $1 * 255 + 0.5}'; }
 g=$(level "$work/grey.png")
 b=$(level "$work/bright.png")
 [ -n "$g" ] || fail "cannot read the centre pixel"

@@ -11,10 +11,7 @@
 # usage: output_formats.sh RASTERPIPE
 set -u
 rasterpipe=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { failures=$((failures + 1)); echo "FAIL $1"; }
+source "$(dirname "$0")/image_test_support.sh"
 
 cat > "$work/scene.json" <<'SCENE'
 {"image": {"width": 32, "height": 32, "samples": 1},
@@ -23,8 +20,6 @@ cat > "$work/scene.json" <<'SCENE'
  "objects": [{"primitive": "plane", "color": "#ffffff", "transform": {"orientation": {"fixed-xyz": [90, 0, 0]}, "scale": 2}}]}
 SCENE
 
-# The values of pixel (X, Y) of FILE, as oiiotool's statistics of a 1×1 cut print them.
-pixel() { oiiotool "$1" --cut "1x1+$2+$3" --printstats 2>&1 | sed -n 's/.*Stats Max: \(.*\) (.*/\1/p' | head -1; }
 render() {  # render NAME.EXT ARGS...
   local out=$1; shift
   "$rasterpipe" render "$work/scene.json" -o "$work/$out" "$@" > "$work/$out.log" 2>&1 ||
