@@ -4,9 +4,37 @@
 #include <EGL/eglext.h>
 #include <GLES3/gl3.h>
 
+#include <dlfcn.h>
+#include <link.h>
+
 #include <cstdlib>
+#include <string_view>
 
 namespace rasterpipe::gl_reference {
+
+namespace {
+
+// Keeps Mesa's DRI driver (swrast_dri.so: llvmpipe, with the libLLVM it links) loaded until the
+// process exits: dlopen(RTLD_NOLOAD | RTLD_NODELETE) of the object already loaded, a handle
+// never closed. Why: eglTerminate (in ~GlesContext) makes Mesa's EGL dlclose the driver while
+// two blocks of 56 bytes that the driver allocated, each reachable only from the other or
+// from the driver's own data, are still held. LeakSanitizer's check at exit then reported them
+// as leaked, with frames it could not name (the code unmapped, they printed as
+// libubsan.so+0x1eccb3, the module now nearest; against /proc/self/maps taken just before the
+// dlclose they lie in swrast_dri.so's text). With the driver kept, LeakSanitizer scans Mesa's
+// state as it is at exit: no report, and a leak Mesa really had would still be reported, its
+// frames named (docs/reliability.md, "Sanitizers"). Costs nothing: one context per process.
+void keepDriverLoadedUntilExit() {
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, std::size_t, void*) {
+            std::string_view name = info->dlpi_name ? info->dlpi_name : "";
+            if (name.ends_with("_dri.so")) (void)dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+            return 0;
+        },
+        nullptr);
+}
+
+}  // namespace
 
 GlesContext::GlesContext(std::optional<int> llvmpipeThreads) {
     // Software rendering with llvmpipe, without a window system.
@@ -34,6 +62,7 @@ GlesContext::GlesContext(std::optional<int> llvmpipeThreads) {
     if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) throw GlesError("cannot make the context current");
     renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     if (renderer_.find("llvmpipe") == std::string::npos) throw GlesError("the renderer is not llvmpipe: " + renderer_);
+    keepDriverLoadedUntilExit();
 }
 
 GlesContext::~GlesContext() {

@@ -4,7 +4,9 @@
 //
 // Implements: choosing llvmpipe (EGL_PLATFORM=surfaceless, LIBGL_ALWAYS_SOFTWARE,
 // GALLIUM_DRIVER=llvmpipe), its rasterizer thread count (LP_NUM_THREADS), an ES 3.0 context
-// made current on the calling thread, and refusing any renderer that is not llvmpipe.
+// made current on the calling thread, refusing any renderer that is not llvmpipe, and keeping
+// Mesa's driver loaded until the process exits (so that LeakSanitizer sees Mesa's state whole:
+// gles_context.cpp says why).
 // Does not implement: window surfaces, more than one context per process, other drivers.
 #pragma once
 
