@@ -144,8 +144,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
     std::vector<Framebuffer> framebuffers;
     for (RasterBackendKind kind : {RasterBackendKind::Reference, RasterBackendKind::Tiled}) {
-        Framebuffer& target = framebuffers.emplace_back(viewport.width, viewport.height, samples);
-        target.clear(Vec4f{0.1f, 0.2f, 0.3f, 1.0f});
+        // Made cleared, in one pass: constructing and then clearing cost ~10 % of this target
+        // under ASan (every Vec4f value-initialised through __asan_memset, then written again).
+        Framebuffer& target = framebuffers.emplace_back(viewport.width, viewport.height, samples, Vec4f{0.1f, 0.2f, 0.3f, 1.0f});
         std::unique_ptr<RasterBackend> backend = makeRasterBackend(kind);
         if (inAFrame) backend->beginFrame(target);
         backend->drawTriangles(primitives.triangles, state, target);
