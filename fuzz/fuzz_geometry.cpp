@@ -7,8 +7,9 @@
 // The input (fuzz_bytes.hpp decodes the numbers): width, height (its top bit: draw inside
 // beginFrame/endFrame), samples, a flag byte (blend, double-sided, Lambert or unlit, depth
 // write, mirrored, texture, LOD rule; the metallic-roughness shader is not fuzzed), then vertices of
-// x, y, z, w, RGBA, normal, UV, three at a time. Each triangle goes through clipToFrustum,
-// divideByW, mapNdcToScreen, triangulatePolygon and back-face culling as renderScene does;
+// x, y, z, w, RGBA, normal, UV, three at a time. Each triangle goes through runTriangleStages,
+// renderScene's own front end for a triangle (the finite guard, clipToFrustum, divideByW,
+// mapNdcToScreen, triangulatePolygon, back-face culling);
 // its first edge also goes down the line path and its last vertex down the point path.
 //
 // Built with libFuzzer (RASTERPIPE_BUILD_FUZZERS=ON) and as a replay driver that runs
@@ -16,6 +17,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -23,6 +25,7 @@
 #include <rasterpipe/parallel/thread_limit.hpp>
 #include <rasterpipe/pipeline/back_face_cull.hpp>
 #include <rasterpipe/pipeline/clip_to_frustum.hpp>
+#include <rasterpipe/pipeline/finite_guard.hpp>
 #include <rasterpipe/pipeline/ndc_to_screen.hpp>
 #include <rasterpipe/pipeline/perspective_divide.hpp>
 #include <rasterpipe/pipeline/primitive_assembly.hpp>
@@ -30,6 +33,7 @@
 #include <rasterpipe/raster/sample_pattern.hpp>
 
 #include "fuzz_bytes.hpp"
+#include "src/pipeline/triangle_stages.hpp"
 #include "shaders-cpu/lambert_shader.hpp"
 #include "shaders-cpu/unlit_shader.hpp"
 
@@ -68,39 +72,50 @@ struct Primitives {
     std::vector<ScreenVertex> points;
 };
 
-// Stages 4–6 and culling, as renderScene's triangleStagesOf, lineStages and pointStages.
+// Stages 4–6 and culling, as renderScene runs them: the triangle through runTriangleStages
+// itself (the finite guard, clipToFrustum, divideByW, mapNdcToScreen, the fan, culling), the
+// line and the point through the same guard and stages as render.cpp's. The guard matters:
+// src/raster/ is specified for finite input only (finite_guard.hpp), and without it a NaN
+// colour reached both back ends, which then differed in the NaN's bits (fuzz/regressions/
+// geometry/nan-colour-reaches-the-back-ends).
 void addPrimitives(const ClipSpaceTriangle& triangle, std::uint32_t index, const Viewport& viewport, bool doubleSided,
                    bool mirrored, Primitives& out) {
-    ClippedPolygon clipped = clipToFrustum(triangle);
-    if (clipped.count != 0) {
-        ScreenPolygon screen = mapNdcToScreen(divideByW(clipped), viewport);
-        std::array<ScreenTriangle, kMaxPolygonTriangles> pieces;
-        int n = triangulatePolygon(screen, pieces);
-        Vec3f faceNormal = eyeSpaceFaceNormal(triangle, mirrored);
-        for (int k = 0; k < n; ++k) {
-            ScreenTriangle& t = pieces[static_cast<std::size_t>(k)];
-            t.mirrored = mirrored;
-            t.faceNormal = faceNormal;
-            t.primitiveIndex = index;
-            Facing facing = classifyFacing(t);
-            t.frontFacing = facing == Facing::Front;
-            if (!cullBackFace(facing, doubleSided)) out.triangles.push_back(t);
-        }
-    }
-    ClippedLine line = clipLineToFrustum(ClipSpaceLine{{triangle.vertices[0], triangle.vertices[1]}});
-    if (line.visible) {
+    PipelineCounts counts;
+    TriangleStagesScratch scratch;
+    runTriangleStages(index, triangle, mirrored, viewport, doubleSided, out.triangles, counts, nullptr, scratch);
+    const ClipSpaceLine line{{triangle.vertices[0], triangle.vertices[1]}};
+    ClippedLine clipped = isFiniteVertex(line.vertices[0]) && isFiniteVertex(line.vertices[1]) ? clipLineToFrustum(line)
+                                                                                              : ClippedLine{};
+    if (clipped.visible) {
         ScreenLine s;
         for (int k = 0; k < 2; ++k) {
-            const Vec4d& p = line.vertices[k].position;
-            s.vertices[k] = mapNdcVertexToScreen(NdcVertex{p.xyz() / p.w, 1.0 / p.w, line.vertices[k].varyings}, viewport);
+            const Vec4d& p = clipped.vertices[k].position;
+            s.vertices[k] = mapNdcVertexToScreen(NdcVertex{p.xyz() / p.w, 1.0 / p.w, clipped.vertices[k].varyings}, viewport);
         }
-        out.lines.push_back(s);
+        if (isFiniteScreenVertex(s.vertices[0]) && isFiniteScreenVertex(s.vertices[1])) out.lines.push_back(s);
     }
     const ClipSpaceVertex& point = triangle.vertices[2];
-    if (isPointInsideFrustum(point)) {
+    if (isFiniteVertex(point) && isPointInsideFrustum(point)) {
         const Vec4d& p = point.position;
-        out.points.push_back(mapNdcVertexToScreen(NdcVertex{p.xyz() / p.w, 1.0 / p.w, point.varyings}, viewport));
+        ScreenVertex screen = mapNdcVertexToScreen(NdcVertex{p.xyz() / p.w, 1.0 / p.w, point.varyings}, viewport);
+        if (isFiniteScreenVertex(screen)) out.points.push_back(screen);
     }
+}
+
+// Where two framebuffers of the same size first differ, bit for bit (as identicalTo compares).
+void printFirstDifference(const Framebuffer& reference, const Framebuffer& tiled) {
+    for (int y = 0; y < reference.height(); ++y)
+        for (int x = 0; x < reference.width(); ++x)
+            for (int s = 0; s < reference.samplesPerPixel(); ++s) {
+                const Vec4f& a = reference.color(x, y, s);
+                const Vec4f& b = tiled.color(x, y, s);
+                const float da = reference.depth(x, y, s), db = tiled.depth(x, y, s);
+                if (std::memcmp(&a, &b, sizeof a) != 0 || std::memcmp(&da, &db, sizeof da) != 0) {
+                    std::fprintf(stderr, "  first at pixel (%d, %d) sample %d: reference %.9g %.9g %.9g %.9g depth %.9g, "
+                                 "tiled %.9g %.9g %.9g %.9g depth %.9g\n", x, y, s, a.x, a.y, a.z, a.w, da, b.x, b.y, b.z, b.w, db);
+                    return;
+                }
+            }
 }
 
 }  // namespace
@@ -156,6 +171,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if (!framebuffers[0].identicalTo(framebuffers[1])) {
         std::fprintf(stderr, "fuzz_geometry: the tiled back end's framebuffer differs from the reference's\n");
+        printFirstDifference(framebuffers[0], framebuffers[1]);
         std::abort();
     }
     return 0;
