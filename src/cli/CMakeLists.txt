@@ -1,9 +1,9 @@
 # What the tool shares with the llvmpipe comparator (bench/llvmpipe_bench.cpp): the shared
 # options on CLI11 and the benchmark frame loop with its one-line report.
-add_library(rasterpipe_cli_support STATIC arguments.cpp camera_arguments.cpp frame_timing.cpp shading_arguments.cpp verbosity.cpp)
+add_library(rasterpipe_cli_support STATIC arguments.cpp camera_arguments.cpp frame_timing.cpp shading_arguments.cpp threshold_arguments.cpp verbosity.cpp)
 target_include_directories(rasterpipe_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rasterpipe_cli_support PUBLIC rasterpipe_scene rasterpipe_pipeline rasterpipe_io rasterpipe_image
-  rasterpipe_oiio_loader CLI11::CLI11
+  rasterpipe_oiio_loader rasterpipe_thresholds CLI11::CLI11
   PRIVATE rasterpipe_warnings)
 
 # The commands and the command line they make (command_line.hpp), linked into the tool and
@@ -11,6 +11,12 @@ target_link_libraries(rasterpipe_cli_support PUBLIC rasterpipe_scene rasterpipe_
 add_library(rasterpipe_commands STATIC
   command_line.cpp
   command_render.cpp
+  reference_check.cpp
+  command_thumbnail.cpp
+  command_thumbnails.cpp
+  thumbnail_inputs.cpp
+  framed_view.cpp
+  standard_output.cpp
   command_orient.cpp
   command_compare.cpp
   command_trace.cpp

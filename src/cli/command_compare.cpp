@@ -19,6 +19,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "threshold_arguments.hpp"
 
 namespace rasterpipe::cli {
 
@@ -39,22 +40,10 @@ Examples:
 Exit codes: 0 pass or warn, 1 fail, 2 trouble (unreadable file, different sizes or channels),
 4 the OpenImageIO module is missing)";
 
-// Like parseDouble, but "inf" is a legal value (the default of --hardfail).
-double parseThreshold(const std::string& option, const std::string& text) {
-    if (text == "inf" || text == "infinity") return compare::kInfinity;
-    return parseDouble(option, text);
-}
-
 struct CompareWords {
     CompareRequest request;
     std::optional<std::string> actual, expected;
 };
-
-void addThreshold(CLI::App& command, const std::string& name, const std::string& description, double& target) {
-    addValueOption(command, name, "X", description,
-                   [&target](const std::string& option, const std::string& text) { target = parseThreshold(option, text); })
-        ->group("Thresholds (idiff's defaults)");
-}
 
 CompareRequest finishRequest(const CLI::App& command, CompareWords& words) {
     CompareRequest& request = words.request;
@@ -87,15 +76,7 @@ CommandRunner defineCompareCommand(CLI::App& command) {
     command.footer(kCompareFooter);
     addValueOption(command, "ACTUAL", "", "the image (or with --dir the folder) under test", w->actual);
     addValueOption(command, "EXPECTED", "", "the reference image (or folder)", w->expected);
-    addThreshold(command, "--fail", "per-channel difference a pixel fails at (1e-6)", r.thresholds.fail);
-    addThreshold(command, "--failpercent", "percentage of pixels allowed to fail (0)", r.thresholds.failPercent);
-    addThreshold(command, "--hardfail", "fail if any channel of any pixel differs by more (inf)", r.thresholds.hardFail);
-    addThreshold(command, "--warn", "per-channel difference a pixel warns at (1e-6)", r.thresholds.warn);
-    addThreshold(command, "--warnpercent", "percentage of pixels allowed to warn (0)", r.thresholds.warnPercent);
-    addThreshold(command, "--hardwarn", "warn if any channel of any pixel differs by more (inf)", r.thresholds.hardWarn);
-    addValueOption(command, "--minssim", "S", "also fail when the mean SSIM is below S (not idiff's; unchecked by default)",
-                   [&r](const std::string& option, const std::string& text) { r.thresholds.minSSIM = parseDouble(option, text); })
-        ->group("Thresholds (idiff's defaults)");
+    addThresholdOptions(command, r.thresholds, "", "Thresholds (idiff's defaults)");
     addFlag(command, "--dir", "compare two folders: ACTUAL_DIR EXPECTED_DIR", r.folders);
     addFlag(command, "--json", "print a JSON object instead of the summary line", r.json)->group("Output");
     addValueOption(command, "--diff", "D.png", "write a difference picture (heat map over the dimmed expected image)",

@@ -32,6 +32,8 @@ const CommandEntry kCommandEntries[] = {
     {"stages", "write one picture per space of the pipeline (docs/debugging.md)", defineStagesCommand},
     {"bench", "render a scene N times and print its frame times on one line", defineBenchCommand},
     {"animate", "render an animation frame by frame (docs/distributed.md)", defineAnimateCommand},
+    {"thumbnail", "a square PNG of a model for file managers: the freedesktop thumbnailer", defineThumbnailCommand},
+    {"thumbnails", "thumbnails of every glTF file in folders, in parallel, with a summary", defineThumbnailsCommand},
     {"drift", "accumulated round-off of incremental rotation, per update strategy", defineDriftCommand},
 };
 

@@ -29,7 +29,9 @@
 #include "shading_arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "reference_check.hpp"
 #include "scene_warnings.hpp"
+#include "threshold_arguments.hpp"
 #include "verbosity.hpp"
 
 namespace rasterpipe::cli {
@@ -44,9 +46,17 @@ Examples:
   rasterpipe render model.glb -o lit.png --shader pbr --tone-mapping pbr-neutral --exposure 1
   rasterpipe render model.glb -o model.exr --background transparent --aov depth,normal,albedo
   rasterpipe render scenes/showcase.json -o clipped.png --shader clipped
+  rasterpipe render model.glb --reference golden/model.png --reference-fail 0.004
 
-Exit codes: 0 written, 2 bad input or usage, or over a limit (nothing written), 3 internal
-error, 4 the OpenImageIO module is missing (README.md, "Exit codes"))";
+--reference REF.png compares the render with REF by compare's metric (docs/compare.md); the
+first time, when REF does not exist, it writes REF (and says so) and exits 0. On a failure it
+writes REF.actual.png (the render) and REF.diff.png (the difference) beside REF and exits 1.
+
+Exit codes: 0 written (or the render matches its reference), 1 the render differs from its
+reference, 2 bad input or usage, or over a limit (nothing written), 3 internal error, 4 the
+OpenImageIO module is missing (README.md, "Exit codes"))";
+
+constexpr const char* kReferenceGroup = "Reference check (docs/golden-tests.md, \"One flag\")";
 
 struct RenderCommandOptions {
     SceneArguments scene;
@@ -60,6 +70,8 @@ struct RenderCommandOptions {
     BackendOptions backend;
     ShadingArguments shading;
     bool stats = false;
+    std::optional<ReferenceCheck> reference;  // --reference REF.png
+    ReferenceCheck referenceSettings;         // its thresholds and --reference-update, given in any order
 };
 
 int runRender(const CLI::App& command, RenderCommandOptions& o);
@@ -69,7 +81,9 @@ int runRender(const CLI::App& command, RenderCommandOptions& o);
 CommandRunner defineRenderCommand(CLI::App& command) {
     auto o = std::make_shared<RenderCommandOptions>();
     command.footer(kRenderFooter);
-    addValueOption(command, "-o,--output", "OUT.png", "the image to write (written atomically: no partial file, ever)",
+    addValueOption(command, "-o,--output", "OUT.png",
+                   "the image to write (written atomically: no partial file, ever);\n"
+                   "optional with --reference",
                    o->outputPath);
     addSceneOptions(command, o->scene);
     addCameraOptions(command, o->camera);
@@ -118,6 +132,18 @@ CommandRunner defineRenderCommand(CLI::App& command) {
             "triangles and fragments (three lines after the summary; as --verbose)",
             o->stats)
         ->group("Output");
+    addValueOption(command, "--reference", "REF.png",
+                   "compare the render with REF.png (written when it does not exist yet);\n"
+                   "exit 1 and write REF.actual.png and REF.diff.png beside it if they differ",
+                   [o](const std::string&, const std::string& text) {
+                       o->reference.emplace();
+                       o->reference->reference = text;
+                   })
+        ->group(kReferenceGroup);
+    addFlag(command, "--reference-update", "replace REF.png with the render (on purpose: the picture changed)",
+            o->referenceSettings.update)
+        ->group(kReferenceGroup);
+    addThresholdOptions(command, o->referenceSettings.thresholds, "reference-", kReferenceGroup, "--reference-threshold");
     return [&command, o] { return runRender(command, *o); };
 }
 
@@ -127,15 +153,24 @@ namespace {
 int runRender(const CLI::App& command, RenderCommandOptions& o) {
     rejectExtraWords(command, "render", "only one scene can be rendered at a time");
     if (o.scene.path.empty()) throw InputError("", "", "no scene given (see 'rasterpipe render --help')");
-    if (o.outputPath.empty()) throw InputError("", "", "no output given: use -o OUT.png");
+    if (o.reference) {
+        o.reference->thresholds = o.referenceSettings.thresholds;
+        o.reference->update = o.referenceSettings.update;
+        validateReferenceCheck(*o.reference);
+    } else if (o.referenceSettings.update) {
+        throw InputError("", "--reference-update", "needs --reference REF.png");
+    }
+    if (o.outputPath.empty() && !o.reference) throw InputError("", "", "no output given: use -o OUT.png (or --reference REF.png)");
     o.stats = o.stats || verbose();
     std::filesystem::path scenePath = o.scene.path;
     std::filesystem::path outputPath = o.outputPath;
-    if (!outputPath.parent_path().empty() && !std::filesystem::is_directory(outputPath.parent_path())) {
-        throw InputError(o.outputPath, "", "the output directory does not exist");
-    }
-    if (!hasExtension(outputPath, {".png", ".exr", ".tif", ".tiff"})) {
-        throw InputError(o.outputPath, "", "the output must be a .png, .exr or .tif file");
+    if (!o.outputPath.empty()) {
+        if (!outputPath.parent_path().empty() && !std::filesystem::is_directory(outputPath.parent_path())) {
+            throw InputError(o.outputPath, "", "the output directory does not exist");
+        }
+        if (!hasExtension(outputPath, {".png", ".exr", ".tif", ".tiff"})) {
+            throw InputError(o.outputPath, "", "the output must be a .png, .exr or .tif file");
+        }
     }
 
     auto start = std::chrono::steady_clock::now();
@@ -159,37 +194,44 @@ int runRender(const CLI::App& command, RenderCommandOptions& o) {
     printRenderWarnings("render", scene, result.counts);
     bool withAlpha = scene.background.w < 1.0f;
     // Checked before rendering, so that a depth the format cannot hold writes nothing.
-    const ImageEncoding encoding = imageEncodingFor(outputPath, o.bitDepth, withAlpha);
+    const ImageEncoding encoding =
+        imageEncodingFor(o.outputPath.empty() ? o.reference->reference : outputPath, o.bitDepth, withAlpha);
+    if (o.reference && encoding.format != SampleFormat::Unorm8) {
+        throw InputError("", "--reference", "compares 8-bit PNGs: write -o to an 8-bit .png (no --bit-depth 16, no .exr)");
+    }
     OutputTimes outputTimes;
     auto stageStart = StageClock::now();
     LinearImage resolved = result.framebuffer.resolve();
     outputTimes.resolveMs = millisecondsSince(stageStart);
     toneMapImage(resolved, o.shading.toneMapping, o.shading.exposureEv);
     stageStart = StageClock::now();
+    int exitCode = kExitSuccess;
     if (encoding.format == SampleFormat::Unorm8) {
         // The 8-bit path as it always was: libpng for PNG, timed encode and write.
         Srgb8Image encoded = encodeToSrgb8(resolved, withAlpha);
         outputTimes.encodeMs = millisecondsSince(stageStart);
         stageStart = StageClock::now();
-        writeSrgb8Image(outputPath, encoded);
+        if (!o.outputPath.empty()) writeSrgb8Image(outputPath, encoded);
+        if (o.reference) exitCode = checkAgainstReference(*o.reference, encoded);
     } else {
         writeImage(outputPath, resolved, encoding);  // 16-bit and OpenEXR: encode and write in one
     }
     outputTimes.writeMs = millisecondsSince(stageStart);
     for (Aov aov : o.aovs) {
+        if (o.outputPath.empty()) break;  // --reference alone: AOVs are named after -o
         const bool linearFile = encoding.linear();
         writeImage(aovPath(outputPath, aov), renderAov(scene, renderOptions, aov, linearFile), encoding);
     }
     auto elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (!quiet()) {
-        std::cout << "rasterpipe render: wrote " << o.outputPath << " (" << scene.width << "x" << scene.height << ", "
+        std::cout << "rasterpipe render: " << (o.outputPath.empty() ? "rendered" : "wrote " + o.outputPath) << " (" << scene.width << "x" << scene.height << ", "
                   << scene.samples << (scene.samples == 1 ? " sample" : " samples") << ", "
                   << result.counts.trianglesSubmitted << " triangles, " << result.counts.trianglesClipped
                   << " clipped, " << result.counts.piecesBackFacing << " back-facing, " << static_cast<long>(elapsed)
                   << " ms)\n";
     }
     if (o.stats) printFrameStatistics(std::cout, result, outputTimes);
-    return kExitSuccess;
+    return exitCode;
 }
 
 }  // namespace

@@ -24,6 +24,8 @@ CommandRunner defineStagesCommand(CLI::App& command);   // command_stages.cpp
 CommandRunner defineBenchCommand(CLI::App& command);    // command_bench.cpp
 CommandRunner defineAnimateCommand(CLI::App& command);  // command_animate.cpp
 CommandRunner defineDriftCommand(CLI::App& command);    // command_drift.cpp
+CommandRunner defineThumbnailCommand(CLI::App& command);  // command_thumbnail.cpp
+CommandRunner defineThumbnailsCommand(CLI::App& command);  // command_thumbnails.cpp
 
 // compare's words with idiff's one-dash spellings ("-fail") made CLI11's ("--fail").
 std::vector<std::string> withIdiffSpellings(std::vector<std::string> words);  // command_compare.cpp

@@ -69,20 +69,41 @@ bool encodePng(std::FILE* file, const Srgb8Image& image, png_bytep* rows, PngFai
     return true;
 }
 
-}  // namespace
-
-void writeSrgb8Png(const std::filesystem::path& path, const Srgb8Image& image) {
+// The rows libpng takes, after checking that the image can be a PNG at all.
+std::vector<png_bytep> pngRows(const Srgb8Image& image, const std::string& name) {
     if (image.channels < 1 || image.channels > 4 || image.width < 1 || image.height < 1 ||
         image.bytes.size() != static_cast<std::size_t>(image.width) * image.height * image.channels) {
-        throw InputError(path.string(), "", "cannot write an image of " + std::to_string(image.width) + "x" +
-                                                std::to_string(image.height) + " pixels and " +
-                                                std::to_string(image.channels) + " channels as a PNG");
+        throw InputError(name, "", "cannot write an image of " + std::to_string(image.width) + "x" +
+                                       std::to_string(image.height) + " pixels and " + std::to_string(image.channels) +
+                                       " channels as a PNG");
     }
     const std::size_t rowBytes = static_cast<std::size_t>(image.width) * image.channels;
     std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
     // libpng takes non-const rows but only reads them when writing.
     auto* pixels = const_cast<std::uint8_t*>(image.bytes.data());
     for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = pixels + y * rowBytes;
+    return rows;
+}
+
+}  // namespace
+
+void writeSrgb8PngToStream(std::FILE* stream, const Srgb8Image& image, const std::string& name) {
+    std::vector<png_bytep> rows = pngRows(image, name);
+    PngFailure failure;
+    errno = 0;
+    bool encoded = encodePng(stream, image, rows.data(), &failure);
+    int writeError = errno;
+    bool flushed = std::fflush(stream) == 0;
+    if (!encoded) {
+        std::string why = failure.message;
+        if (writeError != 0) why += std::string(": ") + std::strerror(writeError);
+        throw InputError(name, "", "cannot write the image: " + why);
+    }
+    if (!flushed) throw InputError(name, "", std::string("cannot write the image: ") + std::strerror(errno));
+}
+
+void writeSrgb8Png(const std::filesystem::path& path, const Srgb8Image& image) {
+    std::vector<png_bytep> rows = pngRows(image, path.string());
     writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
         std::FILE* file = std::fopen(temporary.c_str(), "wb");
         if (!file) throw InputError(path.string(), "", std::string("cannot write the image: ") + std::strerror(errno));
