@@ -14,6 +14,8 @@ add_library(rasterpipe_commands STATIC
   reference_check.cpp
   command_thumbnail.cpp
   command_thumbnails.cpp
+  command_turntable.cpp
+  output_template.cpp
   thumbnail_inputs.cpp
   framed_view.cpp
   standard_output.cpp

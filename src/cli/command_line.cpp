@@ -34,6 +34,7 @@ const CommandEntry kCommandEntries[] = {
     {"animate", "render an animation frame by frame (docs/distributed.md)", defineAnimateCommand},
     {"thumbnail", "a square PNG of a model for file managers: the freedesktop thumbnailer", defineThumbnailCommand},
     {"thumbnails", "thumbnails of every glTF file in folders, in parallel, with a summary", defineThumbnailsCommand},
+    {"turntable", "an animated GIF of the camera orbiting the framed model", defineTurntableCommand},
     {"drift", "accumulated round-off of incremental rotation, per update strategy", defineDriftCommand},
 };
 

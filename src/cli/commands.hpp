@@ -26,6 +26,7 @@ CommandRunner defineAnimateCommand(CLI::App& command);  // command_animate.cpp
 CommandRunner defineDriftCommand(CLI::App& command);    // command_drift.cpp
 CommandRunner defineThumbnailCommand(CLI::App& command);  // command_thumbnail.cpp
 CommandRunner defineThumbnailsCommand(CLI::App& command);  // command_thumbnails.cpp
+CommandRunner defineTurntableCommand(CLI::App& command);  // command_turntable.cpp
 
 // compare's words with idiff's one-dash spellings ("-fail") made CLI11's ("--fail").
 std::vector<std::string> withIdiffSpellings(std::vector<std::string> words);  // command_compare.cpp

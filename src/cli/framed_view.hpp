@@ -15,6 +15,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <rasterpipe/image/framebuffer.hpp>
 #include <rasterpipe/pipeline/render.hpp>
@@ -39,9 +40,15 @@ inline constexpr Vec4f kTransparentBackground{0, 0, 0, 0};
 CameraControls framedViewControls(double azimuthDegrees = kFramedViewAzimuthDegrees,
                                   double elevationDegrees = kFramedViewElevationDegrees);
 
+// The cameras of a turntable: `frames` views of the framed view turned 0, 360/frames, …
+// degrees about +Y (the view-up before elevation, so the model turns as on a potter's wheel),
+// raised `elevationDegrees`, all at one distance from the bounds' centre: the largest that
+// automatic framing asks for at any of the angles, so the model neither clips nor pulses.
+std::vector<Camera> turntableCameras(const Scene& scene, int frames, double elevationDegrees = kFramedViewElevationDegrees);
+
 // Renders `scene` and encodes it to 8-bit sRGB (with alpha when `withAlpha`), tone-mapped as
 // `shading` says; what the pipeline dropped is printed as `command`'s warnings
-// (scene_warnings.hpp).
+// (scene_warnings.hpp), unless `command` is empty (the frames after the first of a sequence).
 Srgb8Image renderToSrgb8(const Scene& scene, const RenderOptions& options, const ShadingArguments& shading, bool withAlpha,
                          const std::string& command);
 

@@ -8,6 +8,8 @@ independently of rasterpipe's own reader:
                                       (inclusive) and their count; "none 0" if none
   png_pixels.py FILE pixel X Y     -> the channel values of one pixel
   png_pixels.py FILE mean          -> each channel's mean over the image
+  png_pixels.py FILE bright        -> "COUNT MEAN_X": pixels whose R, G and B are all above
+                                      200, and their mean column ("0 -" if none)
 """
 import struct
 import sys
@@ -82,6 +84,9 @@ def main():
             for i, v in enumerate(row):
                 sums[i % channels] += v
         print(*[f"{s / (width * height):.2f}" for s in sums])
+    elif what == "bright":
+        xs = [x for row in rows for x in range(width) if min(row[x * channels:x * channels + 3]) > 200]
+        print(f"{len(xs)} {sum(xs) / len(xs):.1f}" if xs else "0 -")
     else:
         sys.exit(f"unknown query {what}")
 
