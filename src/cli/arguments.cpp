@@ -13,6 +13,12 @@
 
 namespace rasterpipe::cli {
 
+namespace {
+
+constexpr double kBytesPerMebibyte = 1024.0 * 1024.0;  // --max-input-size is in MiB
+
+}  // namespace
+
 CLI::Option* addValueOption(CLI::App& command, const std::string& names, const std::string& valueName,
                             const std::string& description,
                             std::function<void(const std::string& option, const std::string& text)> take) {
@@ -63,13 +69,41 @@ void rejectExtraWords(const CLI::App& command, const std::string& commandName, c
 
 void addImageSizeOptions(CLI::App& command, ImageSizeOverride& size) {
     const std::string dimension = "1.." + std::to_string(kMaxImageDimension);
+    // --resolution says what --width and --height say: giving both kinds is refused whatever
+    // their order (each callback sees whether the other kind came first).
+    struct Given {
+        bool resolution = false, widthOrHeight = false;
+    };
+    auto given = std::make_shared<Given>();
+    auto conflict = [](const std::string& option) {
+        throw InputError("", option, "conflicts with " + std::string(option == "--resolution" ? "--width/--height" : "--resolution") +
+                                         ": give --resolution WxH or --width/--height, not both");
+    };
     addValueOption(command, "--width", "W",
                    "image width in pixels (" + dimension + "); giving only one of --width and --height\n"
                    "keeps the scene's aspect ratio",
-                   [&size](const std::string& option, const std::string& text) { size.width = parseImageDimension(option, text); })
+                   [&size, given, conflict](const std::string& option, const std::string& text) {
+                       if (given->resolution) conflict(option);
+                       given->widthOrHeight = true;
+                       size.width = parseImageDimension(option, text);
+                   })
         ->group(kSceneGroup);
     addValueOption(command, "--height", "H", "image height in pixels (" + dimension + ")",
-                   [&size](const std::string& option, const std::string& text) { size.height = parseImageDimension(option, text); })
+                   [&size, given, conflict](const std::string& option, const std::string& text) {
+                       if (given->resolution) conflict(option);
+                       given->widthOrHeight = true;
+                       size.height = parseImageDimension(option, text);
+                   })
+        ->group(kSceneGroup);
+    addValueOption(command, "--resolution", "WxH", "width and height at once (800x600); instead of --width and --height",
+                   [&size, given, conflict](const std::string& option, const std::string& text) {
+                       if (given->widthOrHeight) conflict(option);
+                       given->resolution = true;
+                       const std::size_t x = text.find_first_of("xX");
+                       if (x == std::string::npos) throw InputError("", option, "expected WxH (800x600), got '" + text + "'");
+                       size.width = parseImageDimension(option, text.substr(0, x));
+                       size.height = parseImageDimension(option, text.substr(x + 1));
+                   })
         ->group(kSceneGroup);
     addValueOption(command, "--samples", "N", "samples per pixel: 1 (no anti-aliasing), 2, 4, 8 or 16",
                    [&size](const std::string& option, const std::string& text) {
@@ -123,6 +157,15 @@ void addInputOptions(CLI::App& command, InputPolicy& input, std::optional<std::u
                    "than SIZE bytes (512M, 4G, 1.5GiB; default 3/4 of the physical\n"
                    "memory, docs/reliability.md, \"Limits\")",
                    [&maxMemory](const std::string& option, const std::string& text) { maxMemory = parseByteSize(option, text); })
+        ->group(kInputGroup);
+    addValueOption(command, "--max-input-size", "MiB",
+                   "refuse (exit 2) a SCENE file larger than MiB mebibytes (2^20 bytes;\n"
+                   "a decimal number: 0.5, 64); default: no limit but --max-memory",
+                   [&input](const std::string& option, const std::string& text) {
+                       const double mebibytes = parseDouble(option, text);
+                       if (!(mebibytes > 0 && mebibytes < 1e12)) throw InputError("", option, "must be a positive number of MiB, got " + text);
+                       input.maxInputFileBytes = static_cast<std::uint64_t>(mebibytes * kBytesPerMebibyte);
+                   })
         ->group(kInputGroup);
 }
 

@@ -85,7 +85,8 @@ CLI::Option* addScenePositional(CLI::App& command, std::string& path);
 // "WORD: unexpected argument: `what`" for any other word.
 void rejectExtraWords(const CLI::App& command, const std::string& commandName, const std::string& what);
 
-// --width, --height (1..kMaxImageDimension) and --samples (1, 2, 4, 8, 16) into `size`.
+// --width, --height (1..kMaxImageDimension), --resolution WxH (both at once; refused beside
+// either of them) and --samples (1, 2, 4, 8, 16) into `size`.
 void addImageSizeOptions(CLI::App& command, ImageSizeOverride& size);
 
 // --scene N and --camera N|NAME (glTF) into `gltf`.
@@ -94,7 +95,8 @@ void addGltfChoiceOptions(CLI::App& command, GltfLoadOptions& gltf);
 // --animation N|NAME|all and --time T.
 void addAnimationOptions(CLI::App& command, AnimationChoice& choice);
 
-// --allow-outside PATH (repeatable; PATH must exist) and --max-memory SIZE.
+// --allow-outside PATH (repeatable; PATH must exist), --max-memory SIZE and
+// --max-input-size MiB (InputPolicy::maxInputFileBytes).
 void addInputOptions(CLI::App& command, InputPolicy& input, std::optional<std::uint64_t>& maxMemory);
 
 // The options every command that loads a SCENE shares: the scene itself (the one positional

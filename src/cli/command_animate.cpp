@@ -29,6 +29,7 @@
 #include "scene_warnings.hpp"
 #include "shading_arguments.hpp"
 #include "frame_timing.hpp"
+#include "output_template.hpp"
 #include "verbosity.hpp"
 
 namespace rasterpipe::cli {
@@ -104,9 +105,10 @@ CommandRunner defineAnimateCommand(CLI::App& command) {
     auto o = std::make_shared<AnimateOptions>();
     command.footer(kAnimateFooter);
     addValueOption(command, "-o,--output", "PATTERN",
-                   "frame file names with one %d or %0Nd (frames/%04d.png); the\n"
-                   "directory must exist. Or one .gif file: an animated GIF, looping,\n"
-                   "written through OpenImageIO when every frame is rendered",
+                   "frame file names with one %d or %0Nd (frames/%04d.png), or {frame}\n"
+                   "or {frame:0N} (frames/{model}-{frame:04}.png; README, \"Output\n"
+                   "names\"); the directory must exist. Or one .gif file: an animated\n"
+                   "GIF, looping, written through OpenImageIO when every frame is rendered",
                    o->output);
     addValueOption(command, "--fps", "F", "frames per second (default 24, at most 1000)",
                    [o](const std::string& option, const std::string& text) {
@@ -149,8 +151,14 @@ int runAnimate(const CLI::App& command, AnimateOptions& o) {
     if (o.output.empty()) throw InputError("", "", "no output given: use -o frames/%04d.png");
     if (o.frames && o.duration) throw InputError("", "--duration", "give --frames or --duration, not both");
     if (o.shard && o.shards) throw InputError("", "--shards", "is for an index from the environment; --shard I/N says both");
+    // {model}, {camera} and {frame:0N} (output_template.hpp): a template with {frame} becomes
+    // the %0Nd pattern below.
+    const bool frameTemplate = hasFramePlaceholder(o.output);
+    const OutputTemplateValues names = outputTemplateValues(o.scene.path, o.scene.gltf.camera);
+    o.output = frameTemplate ? framePatternFromTemplate(o.output, names) : expandOutputTemplate(o.output, names);
     // One animated GIF (through the OpenImageIO module), or a sequence of PNG frames.
     const bool gif = hasExtension(o.output, {".gif"});
+    if (gif && frameTemplate) throw InputError("", "-o", "a GIF is one file: {frame} is for PNG frames");
     std::optional<FramePattern> pattern;
     if (gif) {
         if (o.shard || o.shards || o.skipExisting) throw InputError(o.output, "", "a GIF is one file: --shard, --shards and --skip-existing are for frame sequences");

@@ -29,8 +29,10 @@
 #include "shading_arguments.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "output_template.hpp"
 #include "reference_check.hpp"
 #include "scene_warnings.hpp"
+#include "standard_output.hpp"
 #include "threshold_arguments.hpp"
 #include "verbosity.hpp"
 
@@ -47,6 +49,8 @@ Examples:
   rasterpipe render model.glb -o model.exr --background transparent --aov depth,normal,albedo
   rasterpipe render scenes/showcase.json -o clipped.png --shader clipped
   rasterpipe render model.glb --reference golden/model.png --reference-fail 0.004
+  rasterpipe render model.glb -o - --resolution 320x240 | display -
+  rasterpipe render model.glb -o 'out/{model}-{camera}.png' --camera 1
 
 --reference REF.png compares the render with REF by compare's metric (docs/compare.md); the
 first time, when REF does not exist, it writes REF (and says so) and exits 0. On a failure it
@@ -83,7 +87,8 @@ CommandRunner defineRenderCommand(CLI::App& command) {
     command.footer(kRenderFooter);
     addValueOption(command, "-o,--output", "OUT.png",
                    "the image to write (written atomically: no partial file, ever);\n"
-                   "optional with --reference",
+                   "- for standard output; {model} and {camera} in the name are\n"
+                   "replaced (README, \"Output names\"); optional with --reference",
                    o->outputPath);
     addSceneOptions(command, o->scene);
     addCameraOptions(command, o->camera);
@@ -162,9 +167,16 @@ int runRender(const CLI::App& command, RenderCommandOptions& o) {
     }
     if (o.outputPath.empty() && !o.reference) throw InputError("", "", "no output given: use -o OUT.png (or --reference REF.png)");
     o.stats = o.stats || verbose();
+    // {model} and {camera} (output_template.hpp); "-" is standard output (standard_output.hpp),
+    // and then the summary and statistics go to standard error.
+    o.outputPath = expandOutputTemplate(o.outputPath, outputTemplateValues(o.scene.path, o.scene.gltf.camera));
+    const bool toStandardOutput = o.outputPath == kStandardOutputName;
+    if (toStandardOutput && o.reference) throw InputError("", "-o", "- and --reference: the comparison's report takes standard output; write the render to a file");
+    if (toStandardOutput) requirePipedStandardOutput("-o");
+    std::ostream& report = toStandardOutput ? std::cerr : std::cout;
     std::filesystem::path scenePath = o.scene.path;
     std::filesystem::path outputPath = o.outputPath;
-    if (!o.outputPath.empty()) {
+    if (!o.outputPath.empty() && !toStandardOutput) {
         if (!outputPath.parent_path().empty() && !std::filesystem::is_directory(outputPath.parent_path())) {
             throw InputError(o.outputPath, "", "the output directory does not exist");
         }
@@ -195,9 +207,9 @@ int runRender(const CLI::App& command, RenderCommandOptions& o) {
     bool withAlpha = scene.background.w < 1.0f;
     // Checked before rendering, so that a depth the format cannot hold writes nothing.
     const ImageEncoding encoding =
-        imageEncodingFor(o.outputPath.empty() ? o.reference->reference : outputPath, o.bitDepth, withAlpha);
-    if (o.reference && encoding.format != SampleFormat::Unorm8) {
-        throw InputError("", "--reference", "compares 8-bit PNGs: write -o to an 8-bit .png (no --bit-depth 16, no .exr)");
+        imageEncodingFor(o.outputPath.empty() || toStandardOutput ? std::filesystem::path("stdout.png") : outputPath, o.bitDepth, withAlpha);
+    if ((o.reference || toStandardOutput) && encoding.format != SampleFormat::Unorm8) {
+        throw InputError("", o.reference ? "--reference" : "-o", "writes 8-bit PNGs: no --bit-depth 16, no .exr");
     }
     OutputTimes outputTimes;
     auto stageStart = StageClock::now();
@@ -211,7 +223,8 @@ int runRender(const CLI::App& command, RenderCommandOptions& o) {
         Srgb8Image encoded = encodeToSrgb8(resolved, withAlpha);
         outputTimes.encodeMs = millisecondsSince(stageStart);
         stageStart = StageClock::now();
-        if (!o.outputPath.empty()) writeSrgb8Image(outputPath, encoded);
+        if (toStandardOutput) writeSrgb8PngToStandardOutput(encoded);
+        else if (!o.outputPath.empty()) writeSrgb8Image(outputPath, encoded);
         if (o.reference) exitCode = checkAgainstReference(*o.reference, encoded);
     } else {
         writeImage(outputPath, resolved, encoding);  // 16-bit and OpenEXR: encode and write in one
@@ -224,13 +237,13 @@ int runRender(const CLI::App& command, RenderCommandOptions& o) {
     }
     auto elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (!quiet()) {
-        std::cout << "rasterpipe render: " << (o.outputPath.empty() ? "rendered" : "wrote " + o.outputPath) << " (" << scene.width << "x" << scene.height << ", "
+        report << "rasterpipe render: " << (o.outputPath.empty() ? "rendered" : "wrote " + o.outputPath) << " (" << scene.width << "x" << scene.height << ", "
                   << scene.samples << (scene.samples == 1 ? " sample" : " samples") << ", "
                   << result.counts.trianglesSubmitted << " triangles, " << result.counts.trianglesClipped
                   << " clipped, " << result.counts.piecesBackFacing << " back-facing, " << static_cast<long>(elapsed)
                   << " ms)\n";
     }
-    if (o.stats) printFrameStatistics(std::cout, result, outputTimes);
+    if (o.stats) printFrameStatistics(report, result, outputTimes);
     return exitCode;
 }
 

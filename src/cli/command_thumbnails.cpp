@@ -84,6 +84,7 @@ struct ThumbnailsOptions {
     std::optional<int> jobs;
     std::optional<std::uint64_t> maxMemory;
     std::vector<std::string> allowOutside;
+    std::optional<std::string> maxInputSize;  // passed on as given
 };
 
 struct RunningChild {
@@ -223,6 +224,13 @@ CommandRunner defineThumbnailsCommand(CLI::App& command) {
                    "evenly by the --jobs processes (default 3/4 of the physical memory)",
                    [o](const std::string& option, const std::string& text) { o->maxMemory = parseByteSize(option, text); })
         ->group(kInputGroup);
+    addValueOption(command, "--max-input-size", "MiB", "passed to each 'rasterpipe thumbnail': a larger file fails",
+                   [o](const std::string& option, const std::string& text) {
+                       const double mebibytes = parseDouble(option, text);
+                       if (!(mebibytes > 0)) throw InputError("", option, "must be a positive number of MiB, got " + text);
+                       o->maxInputSize = text;
+                   })
+        ->group(kInputGroup);
     return [&command, o] { return runThumbnails(command, *o); };
 }
 
@@ -267,6 +275,7 @@ int runThumbnails(const CLI::App& command, ThumbnailsOptions& o) {
                                               "--size", std::to_string(o.size), "--threads", std::to_string(threadsEach),
                                               "--max-memory", std::to_string(memoryEach)};
             for (const std::string& path : o.allowOutside) words.insert(words.end(), {"--allow-outside", path});
+            if (o.maxInputSize) words.insert(words.end(), {"--max-input-size", *o.maxInputSize});
             running.push_back(startChild(words, next));
             ++next;
         }

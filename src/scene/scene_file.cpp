@@ -4,8 +4,10 @@
 #include <cctype>
 #include <cmath>
 #include <string>
+#include <system_error>
 
 #include <rasterpipe/io/input_error.hpp>
+#include <rasterpipe/io/memory_budget.hpp>
 #include <rasterpipe/raster/fixed_point.hpp>
 #include <rasterpipe/scene/json_scene.hpp>
 
@@ -20,6 +22,19 @@ bool hasExtension(const std::filesystem::path& path, std::initializer_list<const
 }
 
 namespace {
+
+// --max-input-size (InputPolicy::maxInputFileBytes), before a byte is read.
+void requireInputFileSize(const std::filesystem::path& path, const InputPolicy& policy) {
+    if (!policy.maxInputFileBytes) return;
+    std::error_code error;
+    const std::uintmax_t size = std::filesystem::file_size(path, error);
+    if (error) return;  // missing or not a file: the loader says so
+    if (size > *policy.maxInputFileBytes) {
+        throw InputError(path.string(), "", "the file is " + formatBytes(size) + " (" + std::to_string(size) +
+                                                " bytes), more than --max-input-size allows (" +
+                                                formatBytes(*policy.maxInputFileBytes) + ")");
+    }
+}
 
 Scene loadUnposed(const std::filesystem::path& path, const GltfLoadOptions& gltf, const AnimationChoice& choice) {
     if (hasExtension(path, {".gltf", ".glb"})) return loadGltfScene(path, gltf, choice.animation);
@@ -37,6 +52,7 @@ Scene loadUnposed(const std::filesystem::path& path, const GltfLoadOptions& gltf
 }  // namespace
 
 Scene loadSceneFile(const std::filesystem::path& path, const GltfLoadOptions& gltf, const AnimationChoice& choice) {
+    requireInputFileSize(path, gltf.input);
     Scene scene = loadUnposed(path, gltf, choice);
     // The loaders pose at time 0; --time poses again (a still scene has nothing to pose).
     if (choice.time && scene.animation) scene.animation->pose(scene, *choice.time);

@@ -59,7 +59,7 @@ set_tests_properties(cli.output_formats PROPERTIES LABELS cli)
 # The commands of issue 14: render --reference (golden pictures as one flag), thumbnail (the
 # freedesktop thumbnailer's contract), thumbnails (many at once), turntable, and the output
 # options (-o -, --resolution, --max-input-size, name templates).
-foreach(script reference_check thumbnail_command thumbnails_command turntable_command)
+foreach(script reference_check thumbnail_command thumbnails_command turntable_command output_options)
   add_test(NAME cli.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:rasterpipe> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${script} PROPERTIES LABELS cli)
 endforeach()

@@ -19,7 +19,7 @@ check() {  # check NAME CONDITION-EXIT-CODE
 }
 
 # The commands of README.md's usage section, listed here by hand.
-commands=(render orient compare trace stages bench animate drift)
+commands=(render orient compare trace stages bench animate thumbnail thumbnails turntable drift)
 
 "$rasterpipe" --help > "$work/help" 2>&1; rc=$?
 check "program --help exits 0" $rc

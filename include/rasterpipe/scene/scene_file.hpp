@@ -24,7 +24,8 @@ struct AnimationChoice {
 };
 
 // Throws InputError for an unknown extension, for --scene/--camera given with a JSON scene,
-// and for everything the loaders reject.
+// for a file larger than gltf.input.maxInputFileBytes (--max-input-size), and for everything
+// the loaders reject.
 Scene loadSceneFile(const std::filesystem::path& path, const GltfLoadOptions& gltf = {},
                     const AnimationChoice& animation = {});
 
