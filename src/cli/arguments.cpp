@@ -239,6 +239,12 @@ int parseImageDimension(const std::string& option, const std::string& text) {
     return value;
 }
 
+double parseFramesPerSecond(const std::string& option, const std::string& text) {
+    const double fps = parseDouble(option, text);
+    if (!(fps > 0 && fps <= kMaxFramesPerSecond)) throw InputError("", option, "must be above 0 and at most 1000");
+    return fps;
+}
+
 int parseThreadCount(const std::string& option, const std::string& text) {
     int value = parsePositiveInt(option, text);
     if (value > kMaxThreads) {

@@ -132,6 +132,9 @@ int parsePositiveInt(const std::string& option, const std::string& text);
 double parseDouble(const std::string& option, const std::string& text);
 // A positive integer of at most kMaxImageDimension (raster/fixed_point.hpp).
 int parseImageDimension(const std::string& option, const std::string& text);
+// --fps: above 0 and at most kMaxFramesPerSecond (animate, turntable).
+inline constexpr double kMaxFramesPerSecond = 1000;  // more is a typo
+double parseFramesPerSecond(const std::string& option, const std::string& text);
 // --threads: a positive integer of at most kMaxThreads.
 int parseThreadCount(const std::string& option, const std::string& text);
 

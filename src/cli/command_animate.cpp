@@ -52,8 +52,6 @@ Examples:
 Exit codes: 0 every frame of the shard written, 2 bad input, 3 internal error,
 130/143 stopped by SIGINT/SIGTERM (every frame written so far is complete))";
 
-// Frames per second above this are a typo.
-constexpr double kMaxFps = 1000;
 
 struct AnimateOptions {
     SceneArguments scene;
@@ -112,8 +110,7 @@ CommandRunner defineAnimateCommand(CLI::App& command) {
                    o->output);
     addValueOption(command, "--fps", "F", "frames per second (default 24, at most 1000)",
                    [o](const std::string& option, const std::string& text) {
-                       o->fps = parseDouble(option, text);
-                       if (!(o->fps > 0 && o->fps <= kMaxFps)) throw InputError("", option, "must be above 0 and at most 1000");
+                       o->fps = parseFramesPerSecond(option, text);
                    })
         ->group("Frames");
     addValueOption(command, "--frames", "A:B", "render frames A to B, inclusive",

@@ -56,7 +56,6 @@ constexpr int kDefaultTurntableFrames = 36;
 constexpr int kMaxTurntableFrames = 3600;  // a tenth of a degree per frame; more is a typo
 constexpr int kDefaultTurntableSize = 256;
 constexpr double kDefaultTurntableFps = 12;  // 36 frames: one turn in 3 s
-constexpr double kMaxFps = 1000;
 
 struct TurntableOptions {
     SceneArguments scene;
@@ -90,8 +89,7 @@ CommandRunner defineTurntableCommand(CLI::App& command) {
         ->group("Frames");
     addValueOption(command, "--fps", "F", "frames per second of the GIF (default 12, at most 1000)",
                    [o](const std::string& option, const std::string& text) {
-                       o->fps = parseDouble(option, text);
-                       if (!(o->fps > 0 && o->fps <= kMaxFps)) throw InputError("", option, "must be above 0 and at most 1000");
+                       o->fps = parseFramesPerSecond(option, text);
                    })
         ->group("Frames");
     addValueOption(command, "--elevation", "DEG", "how far the camera is raised above the model's equator (default 20)",
