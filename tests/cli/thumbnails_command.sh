@@ -21,7 +21,7 @@ cp "$source_dir/scenes/gltf/hierarchy.gltf" "$models/sub/b.gltf"
 cp "$source_dir/scenes/gltf/lit/lit_spheres.gltf" "$models/sub/deeper/c.GLTF"
 cp "$source_dir/scenes/gltf/bad/invalid_json.gltf" "$models/sub/broken.gltf"
 echo "not a model" > "$models/notes.txt"
-cp "$source_dir/scenes/showcase.json" "$work/extra.json"
+echo '{"objects": [{"primitive": "cube"}]}' > "$work/extra.json"
 
 "$rasterpipe" thumbnails "$models" "$work/extra.json" -o "$work/out" --size 48 --jobs 2 > "$work/run.out" 2> "$work/run.err"; rc=$?
 [ $rc -eq 1 ] || fail "a batch with a broken file exited $rc, not 1: $(cat "$work/run.err")"
